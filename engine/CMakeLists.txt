@@ -1,0 +1,16 @@
+add_library(dcv_engine
+  src/radial_bound.cpp
+  # map geometry (area, angles, δ-contraction, passages)
+  # visibility
+  # geodesic distance and Voronoi
+  # densities and quadrature
+  # explored set and frontier
+)
+add_library(dcv::engine ALIAS dcv_engine)
+target_include_directories(dcv_engine
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(dcv_engine
+  PUBLIC dcv::maps
+  PRIVATE CGAL::CGAL Boost::headers Eigen3::Eigen)
+dcv_target_warnings(dcv_engine)

@@ -1,0 +1,42 @@
+#include <cmath>
+#include <limits>
+
+#include "dcv/engine/star_domain.h"
+
+namespace dcv {
+
+double radial_distance(const RadialBound& bound, Vec2 p, double theta) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const Vec2 u{std::cos(theta), std::sin(theta)};
+  switch (bound.kind) {
+    case RadialBound::Kind::kCircle:
+      return bound.r;
+    case RadialBound::Kind::kLine: {
+      const double denom = dot(bound.n, u);
+      const double t = dot(bound.n, bound.c - p) / denom;
+      return (denom == 0.0 || t < 0.0) ? kInf : t;
+    }
+    case RadialBound::Kind::kDiskEntry: {
+      // |w − t u|² = r², w = c − p: t = u·w − sqrt((u·w)² − |w|² + r²), first root.
+      const Vec2 w = bound.c - p;
+      const double b = dot(u, w);
+      const double disc = b * b - dot(w, w) + bound.r * bound.r;
+      if (disc < 0.0) return kInf;
+      const double t = b - std::sqrt(disc);
+      if (t >= 0.0) return t;
+      // p inside the disk: the domain is empty in this direction.
+      return (b + std::sqrt(disc) >= 0.0) ? 0.0 : kInf;
+    }
+    case RadialBound::Kind::kGeodesicBisector: {
+      // t = D + |w − t u|  ⇔  t = (|w|² − D²) / (2 (w·u − D)) for w·u > D.
+      const Vec2 w = bound.c - p;
+      const double D = bound.r;
+      const double denom = 2.0 * (dot(w, u) - D);
+      if (denom <= 0.0) return kInf;
+      return (dot(w, w) - D * D) / denom;
+    }
+  }
+  return kInf;
+}
+
+}  // namespace dcv

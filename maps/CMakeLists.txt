@@ -1,0 +1,9 @@
+add_library(dcv_maps
+  src/ring.cpp
+)
+add_library(dcv::maps ALIAS dcv_maps)
+target_include_directories(dcv_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dcv_maps
+  PUBLIC
+  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
+dcv_target_warnings(dcv_maps)

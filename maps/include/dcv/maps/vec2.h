@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// Plain double-precision 2-D point/vector used across module boundaries.
+///
+/// Map files store coordinates as doubles; every double is exactly representable in
+/// CGAL's exact kernels, so code that needs exact predicates converts a `Vec2` to
+/// `dcv::Point` (see engine's private kernel header) without losing anything.
+/// Keeping this type free of CGAL keeps CGAL headers out of widely included headers.
+
+#include <cmath>
+
+namespace dcv {
+
+struct Vec2 {
+  double x = 0.0;
+  double y = 0.0;
+
+  friend constexpr bool operator==(const Vec2&, const Vec2&) = default;
+  friend constexpr Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+  friend constexpr Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+  friend constexpr Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
+  friend constexpr Vec2 operator*(Vec2 a, double s) { return {s * a.x, s * a.y}; }
+};
+
+constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+/// z-component of the 3-D cross product (a, 0) × (b, 0).
+constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
+
+}  // namespace dcv

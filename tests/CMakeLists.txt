@@ -1,0 +1,35 @@
+include(GoogleTest)
+
+# dcv_add_test_suite(name SOURCES... LIBS...): one executable per module folder.
+function(dcv_add_test_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    DCV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DCV_CLI_PATH="$<TARGET_FILE:discoverage>")
+  dcv_target_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+dcv_add_test_suite(dcv_maps_tests
+  SOURCES
+    maps/ring_test.cpp
+  LIBS dcv::maps)
+
+dcv_add_test_suite(dcv_engine_tests
+  SOURCES
+    engine/radial_bound_test.cpp
+  LIBS dcv::engine)
+
+dcv_add_test_suite(dcv_analysis_tests
+  SOURCES
+    analysis/range_bounds_test.cpp
+  LIBS dcv::analysis)
+
+dcv_add_test_suite(dcv_cli_tests
+  SOURCES
+    cli/cli_harness.cpp
+    cli/cli_test.cpp
+  LIBS dcv::maps)
+add_dependencies(dcv_cli_tests discoverage)
