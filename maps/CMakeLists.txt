@@ -1,5 +1,6 @@
 add_library(dcv_maps
   src/ring.cpp
+  src/generated_maps.cpp
 )
 add_library(dcv::maps ALIAS dcv_maps)
 target_include_directories(dcv_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
