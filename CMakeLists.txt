@@ -26,6 +26,7 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(maps)
 add_subdirectory(engine)
+add_subdirectory(integrators)
 add_subdirectory(analysis)
 add_subdirectory(cli)
 

@@ -22,6 +22,11 @@ dcv_add_test_suite(dcv_engine_tests
     engine/radial_bound_test.cpp
   LIBS dcv::engine)
 
+dcv_add_test_suite(dcv_integrators_tests
+  SOURCES
+    integrators/cvode_integrator_test.cpp
+  LIBS dcv::integrators)
+
 dcv_add_test_suite(dcv_analysis_tests
   SOURCES
     analysis/range_bounds_test.cpp

@@ -1,0 +1,7 @@
+add_library(dcv_integrators
+  src/cvode_integrator.cpp
+)
+add_library(dcv::integrators ALIAS dcv_integrators)
+target_include_directories(dcv_integrators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dcv_integrators PUBLIC dcv::engine PRIVATE SUNDIALS::cvode_shared)
+dcv_target_warnings(dcv_integrators)

@@ -1,0 +1,150 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "dcv/integrators/cvode_integrator.h"
+
+namespace dcv {
+namespace {
+
+/// ẋ = −x: x(t) = x0 e^{−t}.
+class Decay final : public OdeSystem {
+ public:
+  int dimension() const override { return 1; }
+  void rhs(double, std::span<const double> x, std::span<double> dx) const override {
+    dx[0] = -x[0];
+  }
+};
+
+/// Harmonic oscillator x'' = −x from (1, 0): x = cos t. Event: x crosses 0 falling.
+class Oscillator final : public OdeSystem {
+ public:
+  int dimension() const override { return 2; }
+  void rhs(double, std::span<const double> x, std::span<double> dx) const override {
+    dx[0] = x[1];
+    dx[1] = -x[0];
+  }
+  std::vector<EventSpec> events() const override { return {{"x_down", Crossing::kFalling}}; }
+  void event_values(double, std::span<const double> x, std::span<double> g) const override {
+    g[0] = x[0];
+  }
+};
+
+class Throwing final : public OdeSystem {
+ public:
+  int dimension() const override { return 1; }
+  void rhs(double t, std::span<const double>, std::span<double> dx) const override {
+    if (t > 0.5) throw std::runtime_error("model broke at t > 0.5");
+    dx[0] = 1.0;
+  }
+};
+
+double run_to(CvodeIntegrator& integ, double t_end) {
+  for (int guard = 0; guard < 100000; ++guard) {
+    const StepResult r = integ.step(t_end);
+    if (r.status == StepStatus::kReachedStop) return integ.state()[0];
+    if (r.status == StepStatus::kFailure) ADD_FAILURE() << r.message;
+  }
+  ADD_FAILURE() << "did not reach t_end";
+  return NAN;
+}
+
+TEST(CvodeIntegrator, DecayMatchesClosedFormWithinTolerance) {
+  Decay sys;
+  const double x0[] = {2.0};
+  CvodeOptions opt;
+  opt.relative_tolerance = 1e-10;
+  opt.absolute_tolerance = 1e-12;
+  CvodeIntegrator integ(sys, 0.0, x0, opt);
+  const double x = run_to(integ, 3.0);
+  EXPECT_NEAR(x, 2.0 * std::exp(-3.0), 1e-8);
+  EXPECT_DOUBLE_EQ(integ.time(), 3.0);
+  EXPECT_GT(integ.statistics().steps, 10);
+}
+
+TEST(CvodeIntegrator, TighterToleranceGivesSmallerError) {
+  Decay sys;
+  const double x0[] = {1.0};
+  double previous = INFINITY;
+  for (double tol : {1e-4, 1e-7, 1e-10}) {
+    CvodeOptions opt;
+    opt.relative_tolerance = tol;
+    opt.absolute_tolerance = tol * 1e-2;
+    CvodeIntegrator integ(sys, 0.0, x0, opt);
+    const double err = std::abs(run_to(integ, 2.0) - std::exp(-2.0));
+    EXPECT_LT(err, previous);
+    previous = err;
+  }
+}
+
+TEST(CvodeIntegrator, FallingZeroCrossingFiresAtHalfPi) {
+  Oscillator sys;
+  const double x0[] = {1.0, 0.0};
+  CvodeOptions opt;
+  opt.relative_tolerance = 1e-10;
+  opt.absolute_tolerance = 1e-12;
+  CvodeIntegrator integ(sys, 0.0, x0, opt);
+  std::vector<double> event_times;
+  while (integ.time() < 10.0) {
+    const StepResult r = integ.step(10.0);
+    ASSERT_NE(r.status, StepStatus::kFailure) << r.message;
+    if (r.status == StepStatus::kEvent) {
+      ASSERT_EQ(r.fired_events, std::vector<int>{0});
+      event_times.push_back(r.t);
+    }
+    if (r.status == StepStatus::kReachedStop) break;
+  }
+  // cos t falls through 0 at π/2 and 5π/2 (rising crossings at 3π/2 are ignored).
+  ASSERT_EQ(event_times.size(), 2u);
+  EXPECT_NEAR(event_times[0], std::numbers::pi / 2, 1e-8);
+  EXPECT_NEAR(event_times[1], 5 * std::numbers::pi / 2, 1e-8);
+}
+
+TEST(CvodeIntegrator, DenseOutputInsideLastStep) {
+  Oscillator sys;
+  const double x0[] = {1.0, 0.0};
+  CvodeOptions opt;
+  opt.relative_tolerance = 1e-10;
+  opt.absolute_tolerance = 1e-12;
+  CvodeIntegrator integ(sys, 0.0, x0, opt);
+  for (int i = 0; i < 20; ++i) integ.step(10.0);
+  const double t1 = integ.time();
+  const double tm = t1 - 1e-3 * t1;  // inside the last step for these small steps
+  const std::vector<double> x = integ.interpolate(tm);
+  EXPECT_NEAR(x[0], std::cos(tm), 1e-7);
+  EXPECT_THROW(integ.interpolate(t1 + 1.0), std::out_of_range);
+}
+
+TEST(CvodeIntegrator, ReinitialiseRestartsAndAccumulatesStatistics) {
+  Decay sys;
+  const double x0[] = {1.0};
+  CvodeIntegrator integ(sys, 0.0, x0);
+  run_to(integ, 1.0);
+  const long steps_first = integ.statistics().steps;
+  const double jump[] = {5.0};  // a discrete event: the state is reset
+  integ.reinitialise(1.0, jump);
+  const double x = run_to(integ, 2.0);
+  EXPECT_NEAR(x, 5.0 * std::exp(-1.0), 1e-5);
+  const SolverStatistics s = integ.statistics();
+  EXPECT_EQ(s.reinitialisations, 1);
+  EXPECT_GT(s.steps, steps_first);
+}
+
+TEST(CvodeIntegrator, ModelExceptionBecomesFailureStatusNotCrash) {
+  Throwing sys;
+  const double x0[] = {0.0};
+  CvodeIntegrator integ(sys, 0.0, x0);
+  StepResult r;
+  for (int i = 0; i < 1000; ++i) {
+    r = integ.step(1.0);
+    if (r.status != StepStatus::kStep) break;
+  }
+  ASSERT_EQ(r.status, StepStatus::kFailure);
+  EXPECT_NE(r.message.find("model broke"), std::string::npos) << r.message;
+  EXPECT_LE(integ.time(), 0.5 + 1e-12);
+}
+
+}  // namespace
+}  // namespace dcv
