@@ -1,5 +1,7 @@
 add_library(dcv_integrators
   src/cvode_integrator.cpp
+  src/run_config.cpp
+  src/trace.cpp
 )
 add_library(dcv::integrators ALIAS dcv_integrators)
 target_include_directories(dcv_integrators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,102 @@
+#pragma once
+/// \file
+/// A run, fully described (ARCHITECTURE.md "Configuration and traces"): a plain struct with
+/// the defaults of the thesis's chapter 5 (section 5.3), serialised in one place
+/// (cli/run_config_json.cpp) that rejects unknown keys and impossible values.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dcv/maps/vec2.h"
+
+namespace dcv {
+
+enum class StrategyKind {
+  kCentroidal,      ///< centroidal search-based DisCoverage (4.1)/(4.22), gradient (4.7)/(4.23)
+  kOrientation,     ///< orientation-based DisCoverage (4.39)/(4.49), heading law (4.44)
+  kMinDist,         ///< nearest frontier point along e(p, q*) (section 5.2.1)
+  kCoverageCover,   ///< static coverage H_cover (3.14), gradient (3.16)
+  kCoverageArea,    ///< H_area (3.18), gradient (3.19)
+  kCoverageLimited, ///< H_lim (3.21), gradient (3.22)
+};
+
+enum class DynamicsKind {
+  kNormalised,        ///< constant speed v toward the target (section 5.2); default
+  kSingleIntegrator,  ///< ṗ = u, u = −k ∂H/∂p saturated at u_max (3.13), (4.36)/(4.37)
+  kUnicycle,          ///< (4.38)/(4.52) with a heading-tracking controller
+  kDoubleIntegrator,  ///< p̈ = u with a PD law (section 4.2.6)
+};
+
+enum class TimeMode { kContinuous, kDiscrete };
+
+enum class DensityKind {
+  kGaussian,          ///< (4.5): exp(−d_g²/2σ²) in explored space, 1 outside
+  kNegativeDistance,  ///< (4.6): −d_g in explored space
+};
+
+enum class HeadingSearch { kLocal, kGlobal };  ///< Remark 4.17 / Fig. 4.24, or global max
+
+struct SolverConfig {
+  double relative_tolerance = 1e-6;
+  double absolute_tolerance = 1e-8;
+  double max_step = 0.5;             ///< s; bounds the path between mapping updates
+  double mapping_spacing = 0.05;     ///< m; sensing samples along a step's path
+};
+
+struct SeparatrixConfig {
+  double gradient_threshold = 1e-6;  ///< ‖∂H_i/∂p_i‖ below this with frontier left → event
+  double perturbation = 0.05;        ///< m; magnitude of the seeded random displacement
+};
+
+struct RunConfig {
+  std::string map;                      ///< path of the map file
+  StrategyKind strategy = StrategyKind::kCentroidal;
+  DynamicsKind dynamics = DynamicsKind::kNormalised;
+  TimeMode time = TimeMode::kContinuous;
+  DensityKind density = DensityKind::kGaussian;
+  HeadingSearch heading_search = HeadingSearch::kLocal;
+
+  std::optional<int> robots;            ///< N; with no `start`, random starts uniform in Q_ε
+  std::vector<Vec2> start;              ///< explicit start positions (else the map's, else random)
+  std::uint64_t seed = 1;
+
+  double sensing_range = 2.0;           ///< r, m (section 5.3)
+  double integration_range = 0.5;       ///< r̄, m
+  double epsilon = 0.0;                 ///< ε, m (0 in the thesis's simulations)
+  double sigma = 2.0;                   ///< σ of the density (4.5), m
+  double theta = 0.5;                   ///< θ, opening of the performance function (4.41)
+  double speed = 0.2;                   ///< v, m/s (or m per iteration)
+  double gain = 1.0;                    ///< k in u = −k ∂H/∂p
+  double max_speed = 0.2;               ///< u_max of the saturation (3.13), m/s
+  double sagitta = 1e-3;                ///< chord tolerance of sensing arcs, m
+
+  double t_max = 2000.0;                ///< s (or iterations)
+  double target_fraction = 1.0 - 1e-6;  ///< explored when |S|/|Q| ≥ this
+  double sample_spacing = 1.0;          ///< s between trace samples
+  SolverConfig solver;
+  SeparatrixConfig separatrix;
+
+  std::string out;                      ///< trace file (empty: none)
+  std::string svg;                      ///< picture file (empty: none)
+};
+
+/// Stable names used in configs, flags and traces.
+const char* to_string(StrategyKind);
+const char* to_string(DynamicsKind);
+const char* to_string(TimeMode);
+const char* to_string(DensityKind);
+const char* to_string(HeadingSearch);
+/// Inverse of to_string; empty if `name` is not one of them.
+std::optional<StrategyKind> strategy_from_string(const std::string& name);
+std::optional<DynamicsKind> dynamics_from_string(const std::string& name);
+std::optional<TimeMode> time_mode_from_string(const std::string& name);
+std::optional<DensityKind> density_from_string(const std::string& name);
+std::optional<HeadingSearch> heading_search_from_string(const std::string& name);
+
+/// Checks every value (σ > 0, ranges > 0, ε ≥ 0, N ≥ 1, tolerances > 0, ...). Throws
+/// InputError(where, field, fault) naming the first impossible field.
+void validate(const RunConfig& config, const std::string& where);
+
+}  // namespace dcv

@@ -1,0 +1,80 @@
+#pragma once
+/// \file
+/// What a run records (docs/trace-format.md): samples at a configured spacing, events,
+/// milestone times, solver statistics and the final status. Serialised by the CLI; every
+/// analysis reads it, whichever time mode produced it.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dcv/maps/vec2.h"
+
+namespace dcv {
+
+enum class RobotMode { kExplore, kFallback };
+
+/// Why a run ended (an outcome of the algorithm, not an error: STYLE.md §9).
+enum class RunStatus {
+  kExplored,       ///< |S|/|Q| ≥ target fraction
+  kTMax,           ///< t_max reached with frontier left
+  kStalled,        ///< every robot at a stable equilibrium with frontier left (Fig. 4.12a)
+  kSolverFailure,  ///< CVODE or the model failed; the trace holds the run so far
+};
+
+const char* to_string(RobotMode);
+const char* to_string(RunStatus);
+
+struct RobotSample {
+  Vec2 position;
+  double heading = 0.0;          ///< rad; for first-order dynamics the direction of motion
+  RobotMode mode = RobotMode::kExplore;
+  Vec2 target;                   ///< centroid m_φ, or MinDist's q*, or p + heading
+  double gradient_norm = 0.0;    ///< ‖∂H_i/∂p_i‖
+  double H = 0.0;                ///< robot i's share of the objective
+  double frontier_length = 0.0;  ///< |s̃_i|, m
+};
+
+struct TraceSample {
+  double t = 0.0;
+  double explored_fraction = 0.0;
+  double unemployment = 0.0;     ///< share of robots with s̃_i = ∅ (section 5.4), 0 once explored
+  double H = 0.0;                ///< Σ_i H_i
+  std::vector<RobotSample> robots;
+};
+
+struct TraceEvent {
+  double t = 0.0;
+  std::string kind;              ///< "fallback", "resume", "separatrix", "milestone", ...
+  int robot = -1;                ///< −1 when it concerns the team
+  std::string detail;
+};
+
+/// The explored fractions whose first-passage times are recorded.
+inline constexpr std::array<double, 4> kMilestoneFractions{0.9, 0.95, 0.98, 1.0};
+
+struct SolverSummary {
+  long steps = 0;                ///< CVODE internal steps, or iterations in discrete time
+  long rhs_evaluations = 0;
+  long event_evaluations = 0;
+  long reinitialisations = 0;
+  long mapping_updates = 0;      ///< sensed polygons added to the explored set
+  long separatrix_perturbations = 0;
+  long fallback_switches = 0;
+};
+
+struct Trace {
+  std::vector<TraceSample> samples;
+  std::vector<TraceEvent> events;
+  /// First time each fraction of kMilestoneFractions was reached ("1.0" means the
+  /// configured target fraction), or empty.
+  std::array<std::optional<double>, kMilestoneFractions.size()> milestones{};
+  SolverSummary solver;
+  RunStatus status = RunStatus::kTMax;
+  std::string status_message;
+  double final_time = 0.0;
+  double wall_seconds = 0.0;     ///< not serialised into the deterministic trace body
+};
+
+}  // namespace dcv
