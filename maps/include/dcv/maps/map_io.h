@@ -21,6 +21,13 @@ PolygonMap load_map(const std::filesystem::path& file, std::vector<std::string>*
 PolygonMap parse_map(const std::string& json_text, const std::string& label,
                      std::vector<std::string>* notes = nullptr);
 
+/// Validates and normalises a map held in memory: the checks and repairs of load_map
+/// (docs/map-format.md), with messages naming `label` and the JSON path each field would
+/// have in a file (`boundary[3]`, `obstacles[2]`, `start[1]`). Idempotent: normalising a
+/// normalised map returns it unchanged. Used by parse_map and by the grid importer.
+PolygonMap normalise_map(const PolygonMap& raw, const std::string& label,
+                         std::vector<std::string>* notes = nullptr);
+
 /// Serialises a map in the file format (stable key order, round-trips exactly).
 std::string map_to_json(const PolygonMap& map);
 
