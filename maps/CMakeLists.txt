@@ -1,5 +1,9 @@
 add_library(dcv_maps
   src/ring.cpp
+  src/ring_checks.cpp
+  src/free_space.cpp
+  src/map_normalise.cpp
+  src/map_json.cpp
   src/generated_maps.cpp
 )
 add_library(dcv::maps ALIAS dcv_maps)
