@@ -4,6 +4,8 @@ add_library(dcv_maps
   src/free_space.cpp
   src/map_normalise.cpp
   src/map_json.cpp
+  src/grid_read.cpp
+  src/grid_trace.cpp
   src/generated_maps.cpp
 )
 add_library(dcv::maps ALIAS dcv_maps)

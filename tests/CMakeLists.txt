@@ -15,6 +15,8 @@ endfunction()
 dcv_add_test_suite(dcv_maps_tests
   SOURCES
     maps/ring_test.cpp
+    maps/map_io_test.cpp
+    maps/grid_import_test.cpp
   LIBS dcv::maps)
 
 dcv_add_test_suite(dcv_engine_tests

@@ -20,24 +20,33 @@ using PolygonSet = CGAL::Polygon_set_2<Kernel>;
 using PointRing = std::vector<Point>;
 
 /// Splits a weakly simple ring at every point it visits twice into simple sub-rings.
-std::vector<Ring> split_at_pinches(const Ring& ring) {
-  std::vector<Ring> pieces;
-  Ring stack;
-  std::map<std::pair<double, double>, std::size_t> position;
-  for (const Vec2& v : ring) {
-    const auto it = position.find({v.x, v.y});
+template <class P, class Less>
+std::vector<std::vector<P>> split_ring(const std::vector<P>& ring, Less less) {
+  std::vector<std::vector<P>> pieces;
+  std::vector<P> stack;
+  std::map<P, std::size_t, Less> position(less);
+  for (const P& v : ring) {
+    const auto it = position.find(v);
     if (it != position.end()) {
       const std::size_t k = it->second;
       pieces.emplace_back(stack.begin() + static_cast<std::ptrdiff_t>(k), stack.end());
-      for (std::size_t i = k + 1; i < stack.size(); ++i) position.erase({stack[i].x, stack[i].y});
+      for (std::size_t i = k + 1; i < stack.size(); ++i) position.erase(stack[i]);
       stack.resize(k + 1);
       continue;
     }
-    position[{v.x, v.y}] = stack.size();
+    position.emplace(v, stack.size());
     stack.push_back(v);
   }
   if (stack.size() >= 3) pieces.push_back(stack);
   return pieces;
+}
+
+std::vector<Ring> split_at_pinches(const Ring& ring) {
+  return split_ring(ring, [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+}
+
+std::vector<PointRing> split_at_pinches(const PointRing& ring) {
+  return split_ring(ring, Kernel::Less_xy_2());
 }
 
 Polygon ccw_polygon(const Ring& ring) {
@@ -170,16 +179,36 @@ FreeSpace compute_free_space(const Ring& boundary, const std::vector<Ring>& obst
     std::vector<PointRing> rings;  // [0] outer (CCW), then holes (CW)
     Kernel::FT area;
   };
+  auto ring_area = [](const PointRing& r) { return CGAL::polygon_area_2(r.begin(), r.end(), Kernel()); };
   std::vector<Exact> exact;
   for (const PolygonWithHoles& pwh : pieces) {
-    Exact e;
-    e.rings.push_back(points_of(pwh.outer_boundary()));
-    e.area = pwh.outer_boundary().area();
-    for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) {
-      e.rings.push_back(points_of(*h));
-      e.area += h->area();  // holes are clockwise: negative area
+    // An outer boundary that passes twice through a point may enclose several lobes that
+    // meet only there (separate components of the interior) and clockwise loops (holes
+    // touching the boundary). Lobes become components; every hole goes to the smallest
+    // lobe that contains the midpoint of its first edge.
+    std::vector<PointRing> holes;
+    const std::size_t first = exact.size();
+    for (PointRing& piece : split_at_pinches(points_of(pwh.outer_boundary()))) {
+      const Kernel::FT a = ring_area(piece);
+      if (a > 0) {
+        exact.push_back({{std::move(piece)}, a});
+      } else {
+        holes.push_back(std::move(piece));
+      }
     }
-    exact.push_back(std::move(e));
+    for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) holes.push_back(points_of(*h));
+    for (PointRing& hole : holes) {
+      const Point mid = CGAL::midpoint(hole[0], hole[1]);
+      std::size_t owner = first;
+      bool found = false;
+      for (std::size_t k = first; k < exact.size(); ++k) {
+        if (strictly_inside(mid, exact[k].rings[0]) && (!found || exact[k].area < exact[owner].area)) {
+          owner = k, found = true;
+        }
+      }
+      exact[owner].area += ring_area(hole);  // holes are clockwise: negative area
+      exact[owner].rings.push_back(std::move(hole));
+    }
   }
   std::stable_sort(exact.begin(), exact.end(),
                    [](const Exact& a, const Exact& b) { return a.area > b.area; });

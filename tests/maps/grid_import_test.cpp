@@ -1,0 +1,212 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "dcv/maps/grid_import.h"
+#include "dcv/maps/input_error.h"
+#include "dcv/maps/map_io.h"
+#include "dcv/maps/ring.h"
+
+namespace dcv {
+namespace {
+
+std::size_t total_vertices(const PolygonMap& m) {
+  std::size_t n = m.boundary.size();
+  for (const Ring& o : m.obstacles) n += o.size();
+  return n;
+}
+
+std::filesystem::path scratch_dir() {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("dcv_grid_import_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                    "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(GridImport, HandMadeAsciiGridIsReproducedExactly) {
+  // Two 2×3 rooms joined by a one-cell door; by hand (cells of 0.5 m):
+  // outline (1,1) (3,1) (3,2) (4,2) (4,1) (6,1) (6,4) (4,4) (4,3) (3,3) (3,4) (1,4) in cells,
+  // 13 free cells = 3.25 m².
+  const std::string grid =
+      "#######\n"
+      "#..#..#\n"
+      "#.....#\n"
+      "#..#..#\n"
+      "#######\n";
+  const PolygonMap m = grid_to_map(parse_ascii_grid(grid, "rooms.txt", 0.5));
+  EXPECT_EQ(m.name, "rooms");
+  EXPECT_TRUE(m.obstacles.empty());
+  EXPECT_EQ(m.boundary, (Ring{{0.5, 0.5}, {1.5, 0.5}, {1.5, 1.0}, {2.0, 1.0}, {2.0, 0.5}, {3.0, 0.5},
+                              {3.0, 2.0}, {2.0, 2.0}, {2.0, 1.5}, {1.5, 1.5}, {1.5, 2.0}, {0.5, 2.0}}));
+  EXPECT_DOUBLE_EQ(free_area(m), 3.25);
+}
+
+TEST(GridImport, InteriorObstacleBecomesAHoleAndCollinearVerticesMerge) {
+  const std::string grid =
+      ".....\n"
+      ".##..\n"
+      ".##..\n"
+      ".....\n";
+  const PolygonMap m = grid_to_map(parse_ascii_grid(grid, "hole.txt", 1.0));
+  EXPECT_EQ(m.boundary, (Ring{{0, 0}, {5, 0}, {5, 4}, {0, 4}}));
+  ASSERT_EQ(m.obstacles.size(), 1u);
+  EXPECT_EQ(m.obstacles[0].size(), 4u);
+  EXPECT_DOUBLE_EQ(free_area(m), 16.0);
+  EXPECT_LT(signed_area(m.obstacles[0]), 0.0);
+}
+
+TEST(GridImport, DiagonalObstacleCellsGiveOnePinchedHole) {
+  const std::string grid =
+      "....\n"
+      ".#..\n"
+      "..#.\n"
+      "....\n";
+  std::vector<std::string> notes;
+  const PolygonMap m = grid_to_map(parse_ascii_grid(grid, "diag.txt", 1.0), {}, &notes);
+  ASSERT_EQ(m.obstacles.size(), 1u);
+  const Ring& hole = m.obstacles[0];
+  EXPECT_EQ(hole.size(), 8u);
+  EXPECT_EQ(std::count(hole.begin(), hole.end(), Vec2{2, 2}), 2);  // the pinch
+  EXPECT_DOUBLE_EQ(free_area(m), 14.0);
+  EXPECT_EQ(total_vertices(m), 12u);
+  // Normalised output is a fixed point.
+  EXPECT_EQ(map_to_json(parse_map(map_to_json(m), "again")), map_to_json(m));
+}
+
+TEST(GridImport, ObstacleCellTouchingTheOutsideAtACornerIsFoldedIntoTheBoundary) {
+  const std::string grid =
+      "...\n"
+      ".#.\n"
+      "#..\n";
+  const PolygonMap m = grid_to_map(parse_ascii_grid(grid, "corner.txt", 1.0));
+  EXPECT_TRUE(m.obstacles.empty());
+  EXPECT_DOUBLE_EQ(free_area(m), 7.0);
+  EXPECT_EQ(std::count(m.boundary.begin(), m.boundary.end(), Vec2{1, 1}), 2);
+  EXPECT_EQ(map_to_json(parse_map(map_to_json(m), "again")), map_to_json(m));
+}
+
+TEST(GridImport, FreeCellsMeetingAtACornerAreSeparateComponents) {
+  const OccupancyGrid g = parse_ascii_grid(".#\n#.\n", "two.txt", 1.0);
+  std::vector<std::string> notes;
+  const PolygonMap largest = grid_to_map(g, {}, &notes);
+  EXPECT_DOUBLE_EQ(free_area(largest), 1.0);
+  EXPECT_EQ(largest.boundary, (Ring{{1, 0}, {2, 0}, {2, 1}, {1, 1}}));  // first in row order
+  ASSERT_EQ(notes.size(), 1u);
+  GridImportOptions pick;
+  pick.component = ComponentChoice::kContainingPoint;
+  pick.point = {0.5, 1.5};
+  EXPECT_EQ(grid_to_map(g, pick).boundary, (Ring{{0, 1}, {1, 1}, {1, 2}, {0, 2}}));
+  pick.point = {1.5, 1.5};
+  EXPECT_THROW(grid_to_map(g, pick), InputError);
+  GridImportOptions single;
+  single.component = ComponentChoice::kRequireSingle;
+  try {
+    grid_to_map(g, single);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("2 separate components (areas 1, 1 m\u00b2)"), std::string::npos);
+  }
+}
+
+TEST(GridImport, LargestComponentIsKept) {
+  const PolygonMap m = grid_to_map(parse_ascii_grid("..#...\n..#...\n", "g.txt", 2.0));
+  EXPECT_DOUBLE_EQ(free_area(m), 6 * 4.0);
+  EXPECT_EQ(m.boundary, (Ring{{6, 0}, {12, 0}, {12, 4}, {6, 4}}));
+}
+
+TEST(GridImport, AsciiErrorsNameLineAndColumn) {
+  try {
+    parse_ascii_grid("...\n.x.\n", "bad.txt", 1.0);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "bad.txt: line 2, column 2: unexpected character 'x' (use '#' for an obstacle cell, '.' for a free cell)");
+  }
+  EXPECT_THROW(parse_ascii_grid("...\n..\n", "ragged.txt", 1.0), InputError);
+  EXPECT_THROW(parse_ascii_grid("...\n", "res.txt", 0.0), InputError);
+  EXPECT_THROW(grid_to_map(parse_ascii_grid("###\n", "full.txt", 1.0)), InputError);
+}
+
+// A 5×4 image (first row = top): 0 occupied, 254 free, 205 unknown (p = 50/255 ≈ 0.19608).
+const char* kPixels[4][5] = {{"0", "0", "0", "0", "0"},
+                             {"0", "254", "254", "205", "0"},
+                             {"0", "254", "254", "254", "0"},
+                             {"0", "0", "0", "0", "0"}};
+
+std::string pgm(bool binary) {
+  std::string s = binary ? "P5\n# made by the test\n5 4\n255\n" : "P2\n5 4\n# comment\n255\n";
+  for (const auto& row : kPixels) {
+    for (const char* v : row) {
+      if (binary) {
+        s += static_cast<char>(std::stoi(v));
+      } else {
+        s += std::string(v) + " ";
+      }
+    }
+    if (!binary) s += "\n";
+  }
+  return s;
+}
+
+std::filesystem::path write_ros_map(const std::filesystem::path& dir, const std::string& name,
+                                    bool binary, const std::string& extra) {
+  std::ofstream(dir / (name + ".pgm"), std::ios::binary) << pgm(binary);
+  const auto yaml = dir / (name + ".yaml");
+  std::ofstream(yaml) << "image: " << name << ".pgm  # relative to this file\n"
+                      << "resolution: 0.05\norigin: [-1.0, 2.0, 0.0]\n" << extra;
+  return yaml;
+}
+
+TEST(GridImport, RosMapHonoursResolutionOriginThresholdsAndNegate) {
+  const auto dir = scratch_dir();
+  // Default thresholds (0.65 / 0.196): free = 5 cells, an L; 205 is unknown.
+  for (bool binary : {true, false}) {
+    const PolygonMap m = import_ros_map(
+        write_ros_map(dir, binary ? "p5" : "p2", binary, "occupied_thresh: 0.65\nfree_thresh: 0.196\nnegate: 0\n"));
+    EXPECT_NEAR(free_area(m), 5 * 0.05 * 0.05, 1e-15);
+    EXPECT_EQ(m.boundary.size(), 6u);
+    EXPECT_TRUE(m.obstacles.empty());
+    const auto [xmin, xmax] = std::minmax_element(m.boundary.begin(), m.boundary.end(),
+                                                  [](Vec2 a, Vec2 b) { return a.x < b.x; });
+    const auto [ymin, ymax] = std::minmax_element(m.boundary.begin(), m.boundary.end(),
+                                                  [](Vec2 a, Vec2 b) { return a.y < b.y; });
+    EXPECT_DOUBLE_EQ(xmin->x, -1.0 + 1 * 0.05);
+    EXPECT_DOUBLE_EQ(xmax->x, -1.0 + 4 * 0.05);
+    EXPECT_DOUBLE_EQ(ymin->y, 2.0 + 1 * 0.05);
+    EXPECT_DOUBLE_EQ(ymax->y, 2.0 + 3 * 0.05);
+  }
+  // free_thresh 0.2: the 205 pixel (p ≈ 0.196) becomes free: a 3×2 rectangle.
+  const PolygonMap wider = import_ros_map(write_ros_map(dir, "t", true, "occupied_thresh: 0.65\nfree_thresh: 0.2\n"));
+  EXPECT_NEAR(free_area(wider), 6 * 0.0025, 1e-15);
+  EXPECT_EQ(wider.boundary.size(), 4u);
+  // negate: black is free; 254 and 205 are occupied: a frame around a 3×2 hole.
+  const PolygonMap negated = import_ros_map(write_ros_map(dir, "n", false, "negate: 1\n"));
+  EXPECT_NEAR(free_area(negated), 14 * 0.0025, 1e-15);
+  EXPECT_EQ(negated.boundary.size(), 4u);
+  ASSERT_EQ(negated.obstacles.size(), 1u);
+  EXPECT_EQ(negated.obstacles[0].size(), 4u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(GridImport, RosErrorsNameTheLine) {
+  const auto dir = scratch_dir();
+  try {
+    import_ros_map(write_ros_map(dir, "bad", true, "negate: maybe\n"));
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml: line 4: negate: expected 0 or 1"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(import_ros_map(write_ros_map(dir, "yaw", true, "").parent_path() / "missing.yaml"), InputError);
+  std::ofstream(dir / "short.pgm", std::ios::binary) << "P5 5 4 255\n\x01\x02";
+  EXPECT_THROW(parse_pgm("P5 5 4 255\n\x01\x02", "short.pgm", 1.0, {}, 0.65, 0.196, false), InputError);
+  EXPECT_THROW(parse_pgm("P6 5 4 255\n", "color.ppm", 1.0, {}, 0.65, 0.196, false), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dcv
