@@ -119,6 +119,48 @@ TEST(GridImport, LargestComponentIsKept) {
   EXPECT_EQ(m.boundary, (Ring{{6, 0}, {12, 0}, {12, 4}, {6, 4}}));
 }
 
+TEST(GridImport, PseudoRandomGridsGiveTheExactCellAreaAndAFixedPoint) {
+  // Cross-check against counting: the kept component's area is its cell count times the
+  // cell area, whatever touching and diagonal contacts the random obstacles make.
+  unsigned state = 12345;
+  auto next = [&] { return (state = state * 1103515245u + 12345u) >> 16; };
+  for (int trial = 0; trial < 6; ++trial) {
+    const int w = 30, h = 24;
+    std::string text;
+    for (int r = 0; r < h; ++r) {
+      for (int c = 0; c < w; ++c) text += (next() % 100 < 30) ? '#' : '.';
+      text += '\n';
+    }
+    const OccupancyGrid g = parse_ascii_grid(text, "random.txt", 0.25);
+    // Largest 4-connected component by flood fill, counted independently.
+    std::vector<int> seen(g.cells.size(), 0);
+    long best = 0;
+    for (std::size_t s0 = 0; s0 < g.cells.size(); ++s0) {
+      if (g.cells[s0] != GridCell::kFree || seen[s0]) continue;
+      long count = 0;
+      std::vector<std::size_t> todo{s0};
+      seen[s0] = 1;
+      while (!todo.empty()) {
+        const std::size_t c = todo.back();
+        todo.pop_back();
+        ++count;
+        const int i = static_cast<int>(c % w), j = static_cast<int>(c / w);
+        const int di[] = {1, -1, 0, 0}, dj[] = {0, 0, 1, -1};
+        for (int k = 0; k < 4; ++k) {
+          const int ni = i + di[k], nj = j + dj[k];
+          if (ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
+          const std::size_t n = static_cast<std::size_t>(nj * w + ni);
+          if (g.cells[n] == GridCell::kFree && !seen[n]) seen[n] = 1, todo.push_back(n);
+        }
+      }
+      best = std::max(best, count);
+    }
+    const PolygonMap m = grid_to_map(g);
+    EXPECT_DOUBLE_EQ(free_area(m), static_cast<double>(best) * 0.0625) << "trial " << trial;
+    EXPECT_EQ(map_to_json(parse_map(map_to_json(m), "again")), map_to_json(m)) << "trial " << trial;
+  }
+}
+
 TEST(GridImport, AsciiErrorsNameLineAndColumn) {
   try {
     parse_ascii_grid("...\n.x.\n", "bad.txt", 1.0);
