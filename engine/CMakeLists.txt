@@ -2,6 +2,11 @@ add_library(dcv_engine
   src/radial_bound.cpp
   # map geometry (area, angles, δ-contraction, passages)
   # visibility
+  src/visibility_segments.cpp
+  src/visibility.cpp
+  src/visibility_clip.cpp
+  src/contracted_visibility.cpp
+  src/contracted_visibility_envelope.cpp
   # geodesic distance and Voronoi
   # densities and quadrature
   # explored set and frontier
