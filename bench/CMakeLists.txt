@@ -1,2 +1,5 @@
 # Google Benchmark programs for the hot paths (see docs/performance.md).
 # Each: add_executable(dcv_bench_<topic> <topic>_bench.cpp) linked to benchmark::benchmark_main.
+add_executable(dcv_bench_geodesic geodesic_bench.cpp)
+target_link_libraries(dcv_bench_geodesic PRIVATE dcv::engine benchmark::benchmark_main)
+dcv_target_warnings(dcv_bench_geodesic)

@@ -8,6 +8,12 @@ add_library(dcv_engine
   src/contracted_visibility.cpp
   src/contracted_visibility_envelope.cpp
   # geodesic distance and Voronoi
+  src/segment_visibility.cpp
+  src/geodesic_map.cpp
+  src/geodesic_segment_field.cpp
+  src/voronoi_convex.cpp
+  src/voronoi_geodesic.cpp
+  src/voronoi_cells.cpp
   # densities and quadrature
   # explored set and frontier
 )

@@ -1,0 +1,44 @@
+#pragma once
+/// \file
+/// Private state of dcv::GeodesicMap, shared by the geodesic and Voronoi translation units.
+
+#include <utility>
+#include <vector>
+
+#include "dcv/engine/geodesic.h"
+#include "segment_visibility.h"
+
+namespace dcv {
+
+struct GeodesicMap::Impl {
+  explicit Impl(const PolygonMap& map);
+
+  SegmentVisibility vis;
+  std::vector<int> node_occurrence;  ///< reflex node → vertex occurrence
+  std::vector<Vec2> nodes;           ///< reflex node positions
+  int n = 0;
+  std::size_t edge_count = 0;
+  /// All-pairs shortest paths over the tangent visibility graph: dist[s*n+v], and
+  /// pred[s*n+v] = predecessor of v on the path from s (−1 at s or if unreachable).
+  std::vector<double> dist;
+  std::vector<int> pred;
+
+  double d(int s, int v) const { return dist[static_cast<std::size_t>(s) * n + v]; }
+  /// The line x–node is tangent to ∂Q at the node (a path may bend there).
+  bool tangent(int node, Vec2 x) const { return vis.tangent_at(node_occurrence[node], x); }
+  /// Reflex nodes v visible from x with the segment x–v tangent at v, with |x − v|.
+  std::vector<std::pair<int, double>> visible_nodes(Vec2 x) const;
+  /// Node sequence s, …, v of the shortest graph path (inclusive).
+  std::vector<int> node_path(int s, int v) const;
+
+  /// Shortest route p → q: direct, or p → nodes[first] ⇝ nodes[last] → q.
+  struct Route {
+    double length;
+    bool direct;
+    int first;
+    int last;
+  };
+  Route route(Vec2 p, Vec2 q) const;
+};
+
+}  // namespace dcv
