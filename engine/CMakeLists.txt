@@ -15,6 +15,12 @@ add_library(dcv_engine
   src/voronoi_geodesic.cpp
   src/voronoi_cells.cpp
   # densities and quadrature
+  src/star_domain_ops.cpp
+  src/star_domain_ops_clip.cpp
+  src/density.cpp
+  src/quadrature.cpp
+  src/quadrature_closed_form.cpp
+  src/quadrature_line.cpp
   # explored set and frontier
 )
 add_library(dcv::engine ALIAS dcv_engine)

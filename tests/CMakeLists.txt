@@ -22,6 +22,9 @@ dcv_add_test_suite(dcv_maps_tests
 dcv_add_test_suite(dcv_engine_tests
   SOURCES
     engine/radial_bound_test.cpp
+    engine/star_domain_ops_test.cpp
+    engine/density_test.cpp
+    engine/quadrature_test.cpp
     engine/geodesic_test.cpp
     engine/voronoi_test.cpp
     engine/visibility_test.cpp
