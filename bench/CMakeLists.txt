@@ -3,3 +3,6 @@
 add_executable(dcv_bench_geodesic geodesic_bench.cpp)
 target_link_libraries(dcv_bench_geodesic PRIVATE dcv::engine benchmark::benchmark_main)
 dcv_target_warnings(dcv_bench_geodesic)
+add_executable(dcv_bench_visibility visibility_bench.cpp)
+target_link_libraries(dcv_bench_visibility PRIVATE dcv::engine CGAL::CGAL benchmark::benchmark_main)
+dcv_target_warnings(dcv_bench_visibility)

@@ -160,6 +160,76 @@ std::size_t lowest_after(const std::vector<RadialPiece>& pieces,
   return winner;
 }
 
+/// Smallest and largest ρ of a piece over [a, b] ⊂ [lo, hi] (the largest only as an upper
+/// bound): a line's ρ = d / cos(θ − θn) is convex, so its maximum is at an end; an entry arc
+/// is never farther than its tangent length.
+double min_over(const RadialPiece& p, double a, double b) {
+  switch (p.type) {
+    case RadialPiece::Type::kLine: {
+      const double tn = std::atan2(p.n.y, p.n.x);
+      for (double shift : {-2.0 * kPi, 0.0, 2.0 * kPi})
+        if (tn + shift >= a && tn + shift <= b) return p.d;
+      return std::min(value(p, dir(a)), value(p, dir(b)));
+    }
+    case RadialPiece::Type::kDisk:
+      return norm(p.w) - p.e;
+    case RadialPiece::Type::kCircle:
+      return p.e;
+    case RadialPiece::Type::kBlocked:
+      return 0.0;
+  }
+  return 0.0;
+}
+
+double max_over(const RadialPiece& p, double a, double b) {
+  switch (p.type) {
+    case RadialPiece::Type::kLine:
+      return std::max(value(p, dir(a)), value(p, dir(b)));
+    case RadialPiece::Type::kDisk:
+      return std::sqrt(std::max(dot(p.w, p.w) - p.e * p.e, 0.0));
+    case RadialPiece::Type::kCircle:
+      return p.e;
+    case RadialPiece::Type::kBlocked:
+      return 0.0;
+  }
+  return kInf;
+}
+
+/// Drops pieces that lie behind the envelope of nearer pieces everywhere on their interval:
+/// pieces are taken nearest first; an upper bound of the envelope is kept on 1024 angular
+/// bins (from the pieces covering a bin entirely); a piece whose smallest ρ exceeds the
+/// bound on every bin it touches cannot appear. Exact in the sense that only pieces
+/// strictly (relative 1e-9) above the envelope are dropped.
+std::vector<RadialPiece> cull_hidden(const std::vector<RadialPiece>& pieces) {
+  constexpr int kBins = 1024;
+  constexpr double kWidth = 2.0 * kPi / kBins;
+  std::vector<double> bound(kBins, kInf);
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    order.emplace_back(min_over(pieces[i], pieces[i].lo, pieces[i].hi), i);
+  std::sort(order.begin(), order.end());
+  auto bin_of = [](double theta) {
+    return std::clamp(static_cast<int>(std::floor((theta + kPi) / kWidth)), 0, kBins - 1);
+  };
+  std::vector<RadialPiece> kept;
+  for (const auto& [nearest, i] : order) {
+    const RadialPiece& p = pieces[i];
+    const int first = bin_of(p.lo), last = bin_of(p.hi);
+    bool hidden = true;
+    for (int k = first; k <= last && hidden; ++k) hidden = nearest > bound[static_cast<std::size_t>(k)] * (1 + 1e-9);
+    if (hidden) continue;
+    kept.push_back(p);
+    for (int k = first; k <= last; ++k) {
+      const double a = -kPi + k * kWidth, b = a + kWidth;
+      if (a < p.lo || b > p.hi) continue;  // bin not entirely covered
+      double& ub = bound[static_cast<std::size_t>(k)];
+      ub = std::min(ub, max_over(p, a, b));
+    }
+  }
+  return kept;
+}
+
 }  // namespace
 
 void add_piece_on_interval(RadialPiece piece, double lo, double width,
@@ -184,7 +254,8 @@ void add_piece_on_interval(RadialPiece piece, double lo, double width,
   pieces.push_back(piece);
 }
 
-std::vector<StarSector> lower_envelope(const std::vector<RadialPiece>& pieces) {
+std::vector<StarSector> lower_envelope(const std::vector<RadialPiece>& all_pieces) {
+  const std::vector<RadialPiece> pieces = all_pieces.size() > 24 ? cull_hidden(all_pieces) : all_pieces;
   std::vector<double> events{-kPi, kPi};
   for (const RadialPiece& p : pieces) {
     events.push_back(p.lo);

@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Triangular_expansion_visibility_2.h>
 
+#include <cmath>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -108,21 +109,27 @@ struct VisibilityIndex::Impl {
     return ring;
   }
 
-  /// Provenance of the edge (u, v) of the visibility polygon of q: an occlusion ray is
-  /// collinear with q and does not lie on a boundary segment (exact predicates; the grid
-  /// only preselects segments near the edge).
-  EdgeKind edge_kind(const Point& qp, const Point& u, const Point& v) const {
-    if (!CGAL::collinear(qp, u, v)) return EdgeKind::kWall;
-    const Vec2 du = to_vec2(u), dv = to_vec2(v);
-    const Vec2 mid = 0.5 * (du + dv);
+  /// Provenance of the edge (u, v) of the visibility polygon of q (rounded vertices).
+  /// Every edge of the regularised polygon is a wall piece or an occlusion ray (collinear
+  /// with q). An edge that is not collinear with q up to rounding (relative 1e-9) is a wall
+  /// piece for certain; a collinear one is an occlusion ray unless it runs along a boundary
+  /// segment within the same tolerance (a wall seen exactly edge-on). Decided in double on
+  /// purpose: an exact test on constructed vertices costs an exact evaluation per edge
+  /// (~20 µs each); the kind is provenance, the frontier itself is decided against ∂Q.
+  EdgeKind edge_kind(Vec2 q, Vec2 u, Vec2 v) const {
+    constexpr double kTol = 1e-9;
+    const Vec2 du = u - q, dv = v - q;
+    if (std::abs(cross(du, dv)) > kTol * norm(du) * norm(dv)) return EdgeKind::kWall;
+    const Vec2 mid = 0.5 * (u + v);
+    const double len = distance(u, v);
     std::vector<std::size_t> near;
     segments.query_box(mid, mid, near);
     for (std::size_t i : near) {
       const auto& s = segments.segments()[i];
-      const Point a = to_point(s.a), b = to_point(s.b);
-      if (CGAL::collinear(a, b, u) && CGAL::collinear(a, b, v) &&
-          CGAL::collinear_are_ordered_along_line(a, u, b) &&
-          CGAL::collinear_are_ordered_along_line(a, v, b))
+      const Vec2 d = s.b - s.a;
+      const double ld = norm(d);
+      if (std::abs(cross(d, u - s.a)) <= kTol * ld * (ld + len) &&
+          std::abs(cross(d, v - s.a)) <= kTol * ld * (ld + len))
         return EdgeKind::kWall;
     }
     return EdgeKind::kOcclusion;
@@ -170,15 +177,13 @@ LimitedVisibility VisibilityIndex::limited_visibility(Vec2 q, double r, double s
   if (!(r > 0.0) || !(sagitta > 0.0))
     throw std::invalid_argument("limited_visibility: r and sagitta must be positive");
   const std::vector<Point> exact = impl_->exact_visibility(q);
-  const Point qp = to_point(q);
   Ring ring;
-  std::vector<EdgeKind> kinds;
   ring.reserve(exact.size());
-  kinds.reserve(exact.size());
-  for (std::size_t i = 0; i < exact.size(); ++i) {
-    ring.push_back(to_vec2(exact[i]));
-    kinds.push_back(impl_->edge_kind(qp, exact[i], exact[(i + 1) % exact.size()]));
-  }
+  for (const Point& p : exact) ring.push_back(to_vec2(p));
+  std::vector<EdgeKind> kinds;
+  kinds.reserve(ring.size());
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    kinds.push_back(impl_->edge_kind(q, ring[i], ring[(i + 1) % ring.size()]));
   return clip_star_polygon_to_disk(ring, kinds, q, r, sagitta);
 }
 

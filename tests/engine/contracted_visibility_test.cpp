@@ -225,6 +225,8 @@ TEST(ContractedVisibility, GeneratedMapMatchesBruteForce) {
       check_against_brute_force(map, cv.domain(p, 3.0, eps), 3.0, eps, 700);
     }
   }
+  // The unlimited variant (fallback domain V_i^{*ε}) culls hidden pieces: still exact.
+  check_against_brute_force(map, cv.unlimited_domain({0.3, 0.3}, 0.1), kInf, 0.1, 1500);
 }
 
 }  // namespace
