@@ -1,6 +1,11 @@
 add_library(dcv_engine
   src/radial_bound.cpp
   # map geometry (area, angles, δ-contraction, passages)
+  src/map_geometry.cpp
+  src/map_side.cpp
+  src/medial_axis.cpp
+  src/contraction_passages.cpp
+  src/contraction.cpp
   # visibility
   src/visibility_segments.cpp
   src/visibility.cpp

@@ -29,6 +29,8 @@ dcv_add_test_suite(dcv_engine_tests
     engine/voronoi_test.cpp
     engine/visibility_test.cpp
     engine/contracted_visibility_test.cpp
+    engine/map_geometry_test.cpp
+    engine/contraction_test.cpp
   LIBS dcv::engine)
 
 dcv_add_test_suite(dcv_integrators_tests
