@@ -1,8 +1,21 @@
-add_executable(discoverage
-  main.cpp
-  # one file per subcommand
+# The command line: a library of subcommands (also linked by tests/cli) and the executable.
+add_library(dcv_cli STATIC
+  atomic_file.cpp
+  cli_common.cpp
+  cmd_bounds.cpp
+  cmd_import_grid.cpp
+  cmd_info.cpp
+  cmd_validate.cpp
+  run_config_json.cpp
+  svg_picture.cpp
+  trace_json.cpp
 )
-target_link_libraries(discoverage PRIVATE dcv::maps dcv::engine dcv::analysis
+target_include_directories(dcv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dcv_cli PUBLIC dcv::maps dcv::engine dcv::integrators dcv::analysis
   nlohmann_json::nlohmann_json CLI11::CLI11)
-target_compile_definitions(discoverage PRIVATE DCV_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(dcv_cli PUBLIC DCV_VERSION="${PROJECT_VERSION}")
+dcv_target_warnings(dcv_cli)
+
+add_executable(discoverage main.cpp)
+target_link_libraries(discoverage PRIVATE dcv_cli)
 dcv_target_warnings(discoverage)

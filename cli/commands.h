@@ -9,6 +9,12 @@ class App;
 
 namespace dcv::cli {
 
+/// Thrown by a subcommand that has already printed its messages and only needs the
+/// process to end with `code` (e.g. `validate` after reporting several bad maps).
+struct ExitRequest {
+  int code;
+};
+
 void add_validate_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_bounds_command(CLI::App& app);

@@ -13,12 +13,18 @@ int main(int argc, char** argv) {
   CLI::App app{"DisCoverage Engine: multi-robot exploration on exact polygonal maps"};
   app.set_version_flag("--version", std::string("discoverage ") + DCV_VERSION);
   app.require_subcommand(1);
+  dcv::cli::add_validate_command(app);
+  dcv::cli::add_info_command(app);
+  dcv::cli::add_bounds_command(app);
+  dcv::cli::add_import_grid_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help / --version exit 0; a usage error is bad input: exit 2.
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const dcv::cli::ExitRequest& e) {
+    return e.code;
   } catch (const dcv::InputError& e) {
     std::cerr << "discoverage: error: " << e.what() << "\n";
     return 2;

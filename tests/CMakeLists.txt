@@ -22,13 +22,14 @@ dcv_add_test_suite(dcv_maps_tests
 dcv_add_test_suite(dcv_engine_tests
   SOURCES
     engine/radial_bound_test.cpp
+    engine/visibility_test.cpp
+    engine/contracted_visibility_test.cpp
+    engine/geodesic_test.cpp
+    engine/voronoi_test.cpp
+    engine/explored_set_test.cpp
     engine/star_domain_ops_test.cpp
     engine/density_test.cpp
     engine/quadrature_test.cpp
-    engine/geodesic_test.cpp
-    engine/voronoi_test.cpp
-    engine/visibility_test.cpp
-    engine/contracted_visibility_test.cpp
     engine/map_geometry_test.cpp
     engine/contraction_test.cpp
   LIBS dcv::engine)
@@ -47,5 +48,6 @@ dcv_add_test_suite(dcv_cli_tests
   SOURCES
     cli/cli_harness.cpp
     cli/cli_test.cpp
-  LIBS dcv::maps)
+    cli/run_config_test.cpp
+  LIBS dcv_cli)
 add_dependencies(dcv_cli_tests discoverage)

@@ -1,0 +1,38 @@
+#include "cli_common.h"
+
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+#include "dcv/maps/map_io.h"
+
+namespace dcv::cli {
+
+PolygonMap load_map_reporting(const std::filesystem::path& file) {
+  std::vector<std::string> notes;
+  PolygonMap map = load_map(file, &notes);
+  for (const std::string& note : notes) std::cerr << file.string() << ": note: " << note << "\n";
+  return map;
+}
+
+MapReport analyse_map(const PolygonMap& map) {
+  return {measure_map(map), analyse_passages(map)};
+}
+
+MapFacts MapReport::facts() const {
+  MapFacts f;
+  f.convex = metrics.convex;
+  f.area = metrics.area;
+  f.smallest_interior_angle = metrics.smallest_interior_angle;
+  f.narrowest_passage = passages.narrowest_passage();
+  f.delta_max = passages.delta_max;
+  return f;
+}
+
+std::string fixed(double value, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, value);
+  return buf;
+}
+
+}  // namespace dcv::cli

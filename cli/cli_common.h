@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// Small pieces shared by the subcommands: loading a map with its notes on stderr,
+/// the facts the bounds need, number formatting.
+
+#include <filesystem>
+#include <string>
+
+#include "dcv/analysis/range_bounds.h"
+#include "dcv/engine/contraction.h"
+#include "dcv/engine/map_geometry.h"
+#include "dcv/maps/polygon_map.h"
+
+namespace dcv::cli {
+
+/// load_map, printing each normalisation note as "FILE: note: ..." on stderr.
+PolygonMap load_map_reporting(const std::filesystem::path& file);
+
+/// Everything `info` reports and `bounds` needs, computed once per map.
+struct MapReport {
+  MapMetrics metrics;
+  PassageAnalysis passages;
+  MapFacts facts() const;
+};
+MapReport analyse_map(const PolygonMap& map);
+
+/// Fixed-point text with `digits` decimals (for human-readable output only; JSON output
+/// keeps full double precision).
+std::string fixed(double value, int digits = 3);
+
+}  // namespace dcv::cli

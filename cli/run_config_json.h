@@ -1,0 +1,24 @@
+#pragma once
+/// \file
+/// RunConfig ⇄ JSON, the one place where a run's configuration is (de)serialised
+/// (docs/run-config.md). Unknown keys, mistyped values and impossible values are
+/// InputErrors naming the file and the key.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "dcv/integrators/run_config.h"
+
+namespace dcv::cli {
+
+/// Applies the keys of `j` (a JSON object) on top of `config`. `where` names the source
+/// (file name) in messages. Does not call validate().
+void apply_config_json(const nlohmann::json& j, RunConfig& config, const std::string& where);
+
+/// Reads a config file (JSON object) on top of the defaults.
+RunConfig read_config_file(const std::string& path);
+
+/// Every field, in a stable order (written into traces so that a run can be repeated).
+nlohmann::ordered_json config_to_json(const RunConfig& config);
+
+}  // namespace dcv::cli

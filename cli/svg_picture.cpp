@@ -1,0 +1,142 @@
+#include "svg_picture.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace dcv::cli {
+namespace {
+
+// Colours after the thesis's figures: explored space light, unexplored grey, frontier red.
+constexpr const char* kUnexplored = "#d9d9d9";
+constexpr const char* kExplored = "#ffffff";
+constexpr const char* kWall = "#000000";
+constexpr const char* kFrontier = "#d62728";
+constexpr const char* kCell = "#1f77b4";
+constexpr const char* kRobotColours[] = {"#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd",
+                                         "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", v);
+  return buf;
+}
+
+std::string xml_escape(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    switch (ch) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += ch;
+    }
+  }
+  return out;
+}
+
+class Canvas {
+ public:
+  Canvas(double x0, double y1, double scale) : x0_(x0), y1_(y1), s_(scale) {}
+  std::string x(double v) const { return num((v - x0_) * s_); }
+  std::string y(double v) const { return num((y1_ - v) * s_); }
+  std::string len(double v) const { return num(v * s_); }
+
+  /// SVG path data of closed rings (evenodd fill makes holes).
+  std::string rings(const std::vector<Ring>& rs) const {
+    std::string d;
+    for (const Ring& r : rs) {
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        d += (i == 0 ? "M" : "L") + x(r[i].x) + "," + y(r[i].y) + " ";
+      }
+      if (!r.empty()) d += "Z ";
+    }
+    return d;
+  }
+  std::string polyline(const std::vector<Vec2>& pts) const {
+    std::string d;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      d += (i == 0 ? "M" : "L") + x(pts[i].x) + "," + y(pts[i].y) + " ";
+    }
+    return d;
+  }
+
+ private:
+  double x0_, y1_, s_;
+};
+
+}  // namespace
+
+std::string render_svg(const Picture& pic, double ppm) {
+  const PolygonMap& map = *pic.map;
+  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin;
+  double xmax = -xmin, ymax = -xmin;
+  for (const Vec2& v : map.boundary) {
+    xmin = std::min(xmin, v.x);
+    xmax = std::max(xmax, v.x);
+    ymin = std::min(ymin, v.y);
+    ymax = std::max(ymax, v.y);
+  }
+  const double margin = 0.02 * std::max(xmax - xmin, ymax - ymin);
+  xmin -= margin;
+  ymin -= margin;
+  xmax += margin;
+  ymax += margin;
+  const Canvas c(xmin, ymax, ppm);
+  const double width = (xmax - xmin) * ppm, height = (ymax - ymin) * ppm;
+  const std::string stroke = num(std::max(1.0, 0.02 * ppm));
+
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(width)
+    << "\" height=\"" << num(height) << "\" viewBox=\"0 0 " << num(width) << " "
+    << num(height) << "\">\n";
+  if (!pic.title.empty()) o << "<title>" << xml_escape(pic.title) << "</title>\n";
+  o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+
+  std::vector<Ring> q{map.boundary};
+  q.insert(q.end(), map.obstacles.begin(), map.obstacles.end());
+  o << "<path d=\"" << c.rings(q) << "\" fill=\"" << kUnexplored << "\" fill-rule=\"evenodd\"/>\n";
+  for (const auto& poly : pic.explored) {
+    o << "<path d=\"" << c.rings(poly) << "\" fill=\"" << kExplored
+      << "\" fill-rule=\"evenodd\"/>\n";
+  }
+  for (const Ring& cell : pic.cells) {
+    if (cell.empty()) continue;
+    o << "<path d=\"" << c.rings({cell}) << "\" fill=\"none\" stroke=\"" << kCell
+      << "\" stroke-width=\"" << stroke << "\" stroke-dasharray=\"4 3\" opacity=\"0.6\"/>\n";
+  }
+  for (const auto& f : pic.frontier) {
+    o << "<path d=\"" << c.polyline(f) << "\" fill=\"none\" stroke=\"" << kFrontier
+      << "\" stroke-width=\"" << num(2 * std::max(1.0, 0.02 * ppm)) << "\"/>\n";
+  }
+  o << "<path d=\"" << c.rings(q) << "\" fill=\"none\" stroke=\"" << kWall << "\" stroke-width=\""
+    << num(2 * std::max(1.0, 0.02 * ppm)) << "\"/>\n";
+  for (std::size_t i = 0; i < pic.robots.size(); ++i) {
+    const PictureRobot& r = pic.robots[i];
+    const char* colour = kRobotColours[i % std::size(kRobotColours)];
+    if (r.trajectory.size() > 1) {
+      o << "<path d=\"" << c.polyline(r.trajectory) << "\" fill=\"none\" stroke=\"" << colour
+        << "\" stroke-width=\"" << stroke << "\"/>\n";
+    }
+    if (pic.sensing_range > 0) {
+      o << "<circle cx=\"" << c.x(r.position.x) << "\" cy=\"" << c.y(r.position.y) << "\" r=\""
+        << c.len(pic.sensing_range) << "\" fill=\"none\" stroke=\"" << colour
+        << "\" stroke-width=\"" << stroke << "\" stroke-dasharray=\"6 4\"/>\n";
+    }
+    if (pic.integration_range > 0) {
+      o << "<circle cx=\"" << c.x(r.position.x) << "\" cy=\"" << c.y(r.position.y) << "\" r=\""
+        << c.len(pic.integration_range) << "\" fill=\"none\" stroke=\"" << colour
+        << "\" stroke-width=\"" << stroke << "\"/>\n";
+    }
+    o << "<circle cx=\"" << c.x(r.position.x) << "\" cy=\"" << c.y(r.position.y) << "\" r=\""
+      << num(std::max(3.0, 0.08 * ppm)) << "\" fill=\"" << (r.fallback ? "white" : colour)
+      << "\" stroke=\"" << colour << "\" stroke-width=\"" << stroke << "\"/>\n";
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace dcv::cli
