@@ -27,6 +27,11 @@ add_library(dcv_engine
   src/quadrature_closed_form.cpp
   src/quadrature_line.cpp
   # explored set and frontier
+  src/explored_set.cpp
+  src/explored_set_free_space.cpp
+  src/explored_set_sensed.cpp
+  src/explored_set_union_fallback.cpp
+  src/frontier_split.cpp
 )
 add_library(dcv::engine ALIAS dcv_engine)
 target_include_directories(dcv_engine
