@@ -133,7 +133,7 @@ const Scenario& convex_scenario() {
 const Scenario& field_scenario() {
   static const Scenario s = [] {
     Scenario out{dcv::make_obstacle_field(40, 40, 8, 8, 16, 1), {}};
-    for (Vec2 p : lawnmower(40, 40, 2.5, 0.5)) {
+    for (Vec2 p : lawnmower(40, 40, 2.5, 0.3)) {
       bool free = true;
       for (const Ring& o : out.map.obstacles) free = free && !in_ring(o, p);
       if (!free) continue;
@@ -186,6 +186,10 @@ BENCHMARK(BM_SweepProfile)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMill
 void BM_Update(benchmark::State& state) {
   const Scenario& sc = scenario(static_cast<int>(state.range(0)));
   const auto k = static_cast<std::size_t>(state.range(1));
+  if (k > sc.sensed.size()) {
+    state.SkipWithError("scenario has fewer updates than requested");
+    return;
+  }
   ExploredSet before(sc.map);
   for (std::size_t j = 0; j + 1 < k; ++j) before.add(sc.sensed[j]);
   for (auto _ : state) {
