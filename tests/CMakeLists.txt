@@ -33,6 +33,7 @@ dcv_add_test_suite(dcv_engine_tests
     engine/quadrature_test.cpp
     engine/map_geometry_test.cpp
     engine/contraction_test.cpp
+    engine/library_passages_test.cpp
   LIBS dcv::engine)
 
 dcv_add_test_suite(dcv_integrators_tests

@@ -22,6 +22,11 @@ namespace dcv::detail {
 namespace {
 
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+// Ring edges meet only at shared endpoints, so the traits "without intersections" apply: their
+// exact fallback (Simple_cartesian<Gmpq>, ring operations only) keeps every predicate exact at
+// a few ms per library map. Constructing Voronoi vertices as CORE::Expr instead took 2–14 s on
+// four_rooms_15x10 and passage_1.2 (sorting levels compares nested square roots), so the
+// vertices are built in double and only the predicates are exact (docs/map-geometry.md).
 using Traits =
     CGAL::Segment_Delaunay_graph_filtered_traits_without_intersections_2<Epick,
                                                                         CGAL::Field_with_sqrt_tag>;
