@@ -32,6 +32,15 @@ add_library(dcv_engine
   src/explored_set_sensed.cpp
   src/explored_set_union_fallback.cpp
   src/frontier_split.cpp
+  # strategies
+  src/world_snapshot.cpp
+  src/strategy.cpp
+  src/strategies/domains.cpp
+  src/strategies/centroidal.cpp
+  src/strategies/min_dist.cpp
+  src/strategies/coverage.cpp
+  src/strategies/orientation.cpp
+  src/strategies/control_law.cpp
 )
 add_library(dcv::engine ALIAS dcv_engine)
 target_include_directories(dcv_engine

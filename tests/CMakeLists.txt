@@ -34,6 +34,7 @@ dcv_add_test_suite(dcv_engine_tests
     engine/map_geometry_test.cpp
     engine/contraction_test.cpp
     engine/library_passages_test.cpp
+    engine/strategy_test.cpp
   LIBS dcv::engine)
 
 dcv_add_test_suite(dcv_integrators_tests

@@ -1,0 +1,27 @@
+#pragma once
+/// \file
+/// MinDist (section 5.2.1; objective (3.27)): toward the geodesically nearest point q* of
+/// the robot's own frontier share s̃_i, along the first path segment e(p, q*).
+
+#include <string>
+
+#include "dcv/engine/strategy.h"
+
+namespace dcv {
+
+/// q* = argmin_{q ∈ s̃_i} d_g(p, q) and the first waypoint w of the shortest path from the
+/// share's distance field (SegmentDistanceField::query, exact in structure). Command:
+/// target = q*, velocity_direction = e(p, q*) = (w − p)/|w − p|, step = d_g(p, q*)·e(p, q*)
+/// = T_p(q*) − p (Def. 4.1), H = d_g(p, q*), gradient = ∂d_g/∂p = −e (norm 1; 0 at q*).
+/// Empty share → fallback (section 5.2.2).
+class MinDistStrategy final : public Strategy {
+ public:
+  explicit MinDistStrategy(StrategyParameters parameters);
+
+ private:
+  Command do_command(const WorldView& view, std::size_t i) const override;
+  std::string do_name() const override { return "mindist"; }
+  StrategyParameters parameters_;
+};
+
+}  // namespace dcv

@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// Orientation-based DisCoverage (section 4.3): each robot chooses the heading δ_i* that
+/// maximises H_orient,i (4.39) — in nonconvex maps H*_orient,i (4.49) with q* = T_p(q) =
+/// p + d_g(p, q)·e(p, q) (Def. 4.1) — and moves by the heading law (4.44) ṗ = v·u(δ*).
+
+#include <string>
+#include <vector>
+
+#include "dcv/engine/strategy.h"
+
+namespace dcv {
+
+/// The heading objective of one robot at a fixed position, discretised on s̃_i.
+///   H(δ) = ∫_{s̃_i} f(p, δ, q*) φ(q) dq,
+///   f = exp(−α²/2θ²) · exp(−‖q* − p‖²/2σ²)                 (4.41)
+///   α = ∠(q* − p) − δ wrapped to [−π, π]                     (4.40)
+///   ∂H/∂δ = ∫ α/θ² · f · φ dq                                 (4.43)
+/// with ∠(q* − p) = ∠e(p, q) and ‖q* − p‖ = d_g(p, q) (Euclidean in a convex map).
+/// The nodes are a fixed 4-point Gauss–Legendre rule on pieces of s̃_i no longer than
+/// `node_spacing`; d_g and e are computed once per node, so H(δ) and H'(δ) cost O(nodes).
+class HeadingObjective {
+ public:
+  HeadingObjective(const WorldView& view, std::size_t i, const StrategyParameters& parameters);
+  double value(double delta) const;
+  double derivative(double delta) const;
+  std::size_t node_count() const { return weight_.size(); }
+
+  /// Local maximum reached by going uphill from δ0 (Remark 4.17, Fig. 4.24): steps of
+  /// min(θ/4, 0.1) rad in the direction of sign H'(δ0) until H decreases, then golden-section
+  /// search, polished by bisection on the sign of H' (4.43) to 1e-13 rad. Returns δ0
+  /// itself if H is flat (no frontier weight).
+  double local_maximum(double delta0) const;
+  /// Global maximum: scan at steps ≤ min(θ/8, 2π/64), then golden-section refinement.
+  double global_maximum() const;
+
+ private:
+  double theta_;
+  std::vector<double> weight_;     ///< quadrature weight · φ(q) · exp(−d_g²/2σ²)
+  std::vector<double> direction_;  ///< ∠e(p, q)
+};
+
+/// Orientation-based DisCoverage. Command: heading = δ*, velocity_direction = step = u(δ*),
+/// H = H_orient,i(δ*) by the adaptive line integral (quadrature.h line_integral) over s̃_i,
+/// gradient_norm = |∂H/∂δ| at the robot's current heading, target = p + ρ·u(δ*) with ρ the
+/// r̄-limited free range along δ* in Q_ε. Empty share → fallback. φ = prior_density or 1
+/// (Remark 4.15).
+class OrientationDisCoverage final : public Strategy {
+ public:
+  explicit OrientationDisCoverage(StrategyParameters parameters);
+
+ private:
+  Command do_command(const WorldView& view, std::size_t i) const override;
+  std::string do_name() const override { return "orientation"; }
+  StrategyParameters parameters_;
+};
+
+}  // namespace dcv

@@ -1,0 +1,81 @@
+// Centroidal search-based DisCoverage (4.1)/(4.7), (4.22)/(4.23) and the fallback of
+// sections 4.2.5 / 5.2.2.
+#include "dcv/engine/strategies/centroidal.h"
+
+#include <cmath>
+#include <limits>
+
+#include "dcv/engine/strategies/domains.h"
+
+namespace dcv {
+
+Command centroid_command(const StarDomain& domain, const Density& density,
+                         const QuadratureTolerance& tolerance, double heading) {
+  const Vec2 p = domain.center;
+  Command c;
+  c.target = p;
+  c.heading = heading;
+  if (domain.sectors.empty()) return c;
+  const WeightedMoments m = weighted_moments(domain, density, tolerance);
+  c.mass = m.mass;
+  c.H = m.polar_moment;
+  if (!(m.mass != 0.0) || !std::isfinite(m.mass)) return c;
+  // ∂H/∂p = 2A_φ(p − m_φ) = 2(A_φ p − ∫ q φ): well defined for any sign of A_φ.
+  c.gradient = 2.0 * (m.mass * p - m.first_moment);
+  c.gradient_norm = norm(c.gradient);
+  c.step = (-1.0 / (2.0 * std::abs(m.mass))) * c.gradient;
+  c.target = p + c.step;
+  const double len = norm(c.step);
+  if (len > 0) {
+    c.velocity_direction = (1.0 / len) * c.step;
+    c.heading = std::atan2(c.step.y, c.step.x);
+  }
+  return c;
+}
+
+Command fallback_command(const WorldView& view, std::size_t i,
+                         const StrategyParameters& parameters) {
+  const StarDomain domain =
+      centroidal_domain(view, i, std::numeric_limits<double>::infinity(), parameters);
+  Command c = centroid_command(domain, ConstantDensity(1.0), parameters.quadrature,
+                               view.heading(i));
+  c.mode = RobotMode::kFallback;
+  c.frontier_length = 0.0;
+  return c;
+}
+
+FallbackStrategy::FallbackStrategy(StrategyParameters parameters)
+    : parameters_(std::move(parameters)) {
+  validate(parameters_);
+}
+
+Command FallbackStrategy::do_command(const WorldView& view, std::size_t i) const {
+  return fallback_command(view, i, parameters_);
+}
+
+CentroidalDisCoverage::CentroidalDisCoverage(StrategyParameters parameters)
+    : parameters_(std::move(parameters)) {
+  validate(parameters_);
+}
+
+Command CentroidalDisCoverage::do_command(const WorldView& view, std::size_t i) const {
+  const WorldSnapshot& snapshot = view.snapshot();
+  const FrontierShare& share = snapshot.share(i);
+  if (share.empty()) return fallback_command(view, i, parameters_);
+  const SegmentDistanceField& field = snapshot.share_field(i);
+  const DistanceFunction distance = [&field](Vec2 q) { return field.distance(q); };
+  const StarDomain domain = centroidal_domain(view, i, parameters_.integration_range, parameters_);
+  Command c;
+  if (parameters_.density == FrontierDensityKind::kGaussian) {
+    const FrontierDensity density(distance, snapshot.explored_predicate(), parameters_.sigma);
+    c = centroid_command(domain, density, parameters_.quadrature, view.heading(i));
+  } else {
+    const NegativeDistanceDensity density(distance);
+    c = centroid_command(domain, density, parameters_.quadrature, view.heading(i));
+  }
+  c.mode = RobotMode::kExplore;
+  c.frontier_length = share.length;
+  return c;
+}
+
+}  // namespace dcv

@@ -1,0 +1,29 @@
+// Control laws: normalised (section 5.2, 5.2.2, 4.44) and single integrator (3.13).
+#include "dcv/engine/strategies/control_law.h"
+
+#include <cmath>
+
+namespace dcv {
+namespace {
+
+Vec2 saturate(Vec2 u, double limit) {
+  const double len = norm(u);
+  return len > limit ? (limit / len) * u : u;
+}
+
+}  // namespace
+
+Vec2 normalised_velocity(const Command& command, double speed) {
+  if (command.mode == RobotMode::kFallback) return speed * saturate(command.step, 1.0);
+  return speed * command.velocity_direction;
+}
+
+Vec2 single_integrator_velocity(const Command& command, double gain, double max_speed,
+                                GainConvention convention) {
+  const Vec2 u = convention == GainConvention::kFolded || command.gradient == Vec2{0, 0}
+                     ? gain * command.step
+                     : -gain * command.gradient;
+  return saturate(u, max_speed);
+}
+
+}  // namespace dcv

@@ -1,0 +1,213 @@
+// Orientation-based DisCoverage (4.39)–(4.44), nonconvex form (4.49) with T_p (Def. 4.1).
+#include "dcv/engine/strategies/orientation.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "dcv/engine/star_domain_ops.h"
+#include "dcv/engine/strategies/centroidal.h"
+
+namespace dcv {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kGoldenTolerance = 1e-10;
+
+/// α of (4.40): γ = β − δ shifted by ±2π into [−π, π].
+double wrapped_angle(double beta, double delta) {
+  double g = std::remainder(beta - delta, 2 * kPi);
+  if (g < -kPi) g += 2 * kPi;
+  if (g > kPi) g -= 2 * kPi;
+  return g;
+}
+
+/// d_g(p, q) and ∠e(p, q); false if q == p or no path exists.
+bool transform(const MapIndices& indices, Vec2 p, Vec2 q, double& d, double& angle) {
+  if (indices.convex()) {
+    const Vec2 v = q - p;
+    d = norm(v);
+    if (!(d > 0)) return false;
+    angle = std::atan2(v.y, v.x);
+    return true;
+  }
+  const std::vector<Vec2> path = indices.geodesic().shortest_path(p, q);
+  if (path.size() < 2) return false;
+  d = 0;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) d += distance(path[k], path[k + 1]);
+  const Vec2 e = path[1] - path[0];
+  if (!(norm(e) > 0)) return false;
+  angle = std::atan2(e.y, e.x);
+  return true;
+}
+
+template <class F>
+double golden_section_max(const F& h, double a, double b) {
+  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+  double c = b - g * (b - a), d = a + g * (b - a);
+  double hc = h(c), hd = h(d);
+  while (b - a > kGoldenTolerance) {
+    if (hc >= hd) {
+      b = d, d = c, hd = hc;
+      c = b - g * (b - a), hc = h(c);
+    } else {
+      a = c, c = d, hc = hd;
+      d = a + g * (b - a), hd = h(d);
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+double normalise(double delta) { return std::remainder(delta, 2 * kPi); }
+
+/// Polishes a maximiser x found by golden section (accurate only to ~√ε relative, H being
+/// flat at its maximum): bisection on the sign of H' (4.43) in [x − w, x + w] when H'
+/// changes from + to − there, to 1e-13 rad.
+template <class D>
+double polish(const D& dh, double x, double w) {
+  double a = x - w, b = x + w;
+  if (!(dh(a) > 0 && dh(b) < 0)) return x;
+  while (b - a > 1e-13) {
+    const double m = 0.5 * (a + b);
+    if (m <= a || m >= b) break;
+    (dh(m) > 0 ? a : b) = m;
+  }
+  return 0.5 * (a + b);
+}
+
+}  // namespace
+
+HeadingObjective::HeadingObjective(const WorldView& view, std::size_t i,
+                                   const StrategyParameters& parameters)
+    : theta_(parameters.theta) {
+  static constexpr std::array<double, 4> kNodes = {-0.861136311594052575, -0.339981043584856265,
+                                                   0.339981043584856265, 0.861136311594052575};
+  static constexpr std::array<double, 4> kWeights = {0.347854845137453857, 0.652145154862546143,
+                                                     0.652145154862546143, 0.347854845137453857};
+  const Vec2 p = view.position(i);
+  const MapIndices& indices = view.indices();
+  const double inv_two_sigma_sq = 1.0 / (2.0 * parameters.sigma * parameters.sigma);
+  for (const Segment2& s : polyline_segments(view.snapshot().share(i).pieces)) {
+    const double len = distance(s.a, s.b);
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / parameters.orientation_node_spacing)));
+    const double h = len / pieces;
+    for (int k = 0; k < pieces; ++k) {
+      for (std::size_t n = 0; n < kNodes.size(); ++n) {
+        const double t = (k + 0.5 * (1.0 + kNodes[n])) / pieces;
+        const Vec2 q = s.a + t * (s.b - s.a);
+        double d = 0, angle = 0;
+        if (!transform(indices, p, q, d, angle)) continue;
+        const double phi = parameters.prior_density ? parameters.prior_density->value(q) : 1.0;
+        weight_.push_back(0.5 * h * kWeights[n] * phi * std::exp(-d * d * inv_two_sigma_sq));
+        direction_.push_back(angle);
+      }
+    }
+  }
+}
+
+double HeadingObjective::value(double delta) const {
+  const double inv = 1.0 / (2.0 * theta_ * theta_);
+  double sum = 0;
+  for (std::size_t k = 0; k < weight_.size(); ++k) {
+    const double a = wrapped_angle(direction_[k], delta);
+    sum += weight_[k] * std::exp(-a * a * inv);
+  }
+  return sum;
+}
+
+double HeadingObjective::derivative(double delta) const {
+  const double inv = 1.0 / (2.0 * theta_ * theta_);
+  double sum = 0;
+  for (std::size_t k = 0; k < weight_.size(); ++k) {
+    const double a = wrapped_angle(direction_[k], delta);
+    sum += weight_[k] * a / (theta_ * theta_) * std::exp(-a * a * inv);
+  }
+  return sum;
+}
+
+double HeadingObjective::local_maximum(double delta0) const {
+  const auto h = [this](double d) { return value(d); };
+  const double step = std::min(theta_ / 4.0, 0.1);
+  const double g0 = derivative(delta0);
+  double prev = delta0, h_prev = h(delta0);
+  double s = g0 > 0 ? 1.0 : -1.0;
+  if (g0 == 0.0) {  // flat, a critical point, or symmetric: probe both sides
+    const double up = h(delta0 + step), down = h(delta0 - step);
+    if (up <= h_prev && down <= h_prev) return normalise(delta0);
+    s = up >= down ? 1.0 : -1.0;
+  }
+  const int max_steps = static_cast<int>(std::ceil(2 * kPi / step)) + 1;
+  for (int k = 0; k < max_steps; ++k) {
+    const double next = prev + s * step;
+    const double h_next = h(next);
+    if (h_next < h_prev) {
+      const double a = std::min(prev - s * step, next), b = std::max(prev - s * step, next);
+      const auto dh = [this](double d) { return derivative(d); };
+      return normalise(polish(dh, golden_section_max(h, a, b), 1e-6));
+    }
+    prev = next, h_prev = h_next;
+  }
+  return normalise(delta0);  // H constant along the whole circle
+}
+
+double HeadingObjective::global_maximum() const {
+  const int n = std::max(64, static_cast<int>(std::ceil(2 * kPi / (theta_ / 8.0))));
+  const double step = 2 * kPi / n;
+  double best = -kPi, h_best = value(-kPi);
+  for (int k = 1; k < n; ++k) {
+    const double d = -kPi + k * step;
+    const double v = value(d);
+    if (v > h_best) best = d, h_best = v;
+  }
+  const auto h = [this](double d) { return value(d); };
+  const auto dh = [this](double d) { return derivative(d); };
+  return normalise(polish(dh, golden_section_max(h, best - step, best + step), 1e-6));
+}
+
+OrientationDisCoverage::OrientationDisCoverage(StrategyParameters parameters)
+    : parameters_(std::move(parameters)) {
+  validate(parameters_);
+}
+
+Command OrientationDisCoverage::do_command(const WorldView& view, std::size_t i) const {
+  const WorldSnapshot& snapshot = view.snapshot();
+  const FrontierShare& share = snapshot.share(i);
+  if (share.empty()) return fallback_command(view, i, parameters_);
+  const Vec2 p = view.position(i);
+  const HeadingObjective objective(view, i, parameters_);
+  const double delta0 = view.heading(i);
+  const double best = parameters_.heading_search == HeadingSearchMode::kLocal
+                          ? objective.local_maximum(delta0)
+                          : objective.global_maximum();
+  Command c;
+  c.mode = RobotMode::kExplore;
+  c.frontier_length = share.length;
+  c.heading = best;
+  const Vec2 u{std::cos(best), std::sin(best)};
+  c.step = u;
+  c.velocity_direction = u;
+  c.gradient_norm = std::abs(objective.derivative(delta0));
+
+  // H_orient,i(δ*) by the adaptive line integral over s̃_i (4.39)/(4.49).
+  const MapIndices& indices = view.indices();
+  const double inv_two_sigma_sq = 1.0 / (2.0 * parameters_.sigma * parameters_.sigma);
+  const double inv_two_theta_sq = 1.0 / (2.0 * parameters_.theta * parameters_.theta);
+  std::vector<LineSegment> segments;
+  for (const Segment2& s : polyline_segments(share.pieces)) segments.push_back({s.a, s.b});
+  const auto integrand = [&](Vec2 q) {
+    double d = 0, angle = 0;
+    if (!transform(indices, p, q, d, angle)) return 0.0;
+    const double a = wrapped_angle(angle, best);
+    const double phi = parameters_.prior_density ? parameters_.prior_density->value(q) : 1.0;
+    return std::exp(-a * a * inv_two_theta_sq - d * d * inv_two_sigma_sq) * phi;
+  };
+  c.H = line_integral(segments, integrand, parameters_.quadrature).value;
+
+  const StarDomain free =
+      indices.contracted().domain(p, parameters_.integration_range, parameters_.epsilon);
+  c.target = p + rho(free, best) * u;
+  return c;
+}
+
+}  // namespace dcv
