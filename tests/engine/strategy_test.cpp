@@ -234,6 +234,54 @@ TEST(VoronoiRestriction, DistantRobotsCannotCutTheLimitedDomain) {
   EXPECT_NEAR(area(cell), kPi * 0.25, 1e-12);
 }
 
+TEST(CentroidalStrategy, NonconvexDomainAndDensityMatchBruteForce) {
+  // Two robots on both sides of the cross's vertical bar, 0.8 m apart: V*_{0,r̄} ∩ V_0 is cut
+  // by the bar (visibility) and by the geodesic bisector bending at (7.4, 4).
+  const std::vector<Vec2> robots{{7.1, 4.2}, {7.9, 4.2}};
+  const WorldSnapshot snap(rooms4(), {{{2, 0.5}, {2, 4.5}}},
+                           [](Vec2 q) { return q.x >= 2; }, robots);
+  const WorldView view(snap, robots);
+  StrategyParameters params = defaults();
+  params.quadrature.relative = 1e-9;
+  const Command c = CentroidalDisCoverage(params).command(view, 0);
+  ASSERT_EQ(c.mode, RobotMode::kExplore);
+  // Brute force: midpoint rule over the disk, q counted if visible from p_0 and owned by 0.
+  const Vec2 p = robots[0];
+  const double r = params.integration_range, h = 0.004;
+  const int n = static_cast<int>(2 * r / h);
+  double mass = 0, mx = 0, my = 0;
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      const Vec2 q{p.x - r + (a + 0.5) * h, p.y - r + (b + 0.5) * h};
+      if (distance(q, p) > r || rooms4().visibility().locate(q) != Side::kInside) continue;
+      if (!rooms4().geodesic().visible(p, q) || view.voronoi().owner(q) != 0) continue;
+      const double d = snap.share_field(0).distance(q);
+      const double phi = std::exp(-d * d / (2 * params.sigma * params.sigma));
+      mass += phi * h * h, mx += q.x * phi * h * h, my += q.y * phi * h * h;
+    }
+  }
+  EXPECT_NEAR(c.mass, mass, 5e-3 * mass);
+  expect_near(c.target, {mx / mass, my / mass}, 2e-3);
+  // The domain is really cut: its mass is well below the half disk.
+  EXPECT_LT(c.mass, 0.75 * kPi * r * r);
+}
+
+TEST(CentroidalStrategy, SnapshotFromAnExploredSetSteersIntoUnexploredSpace) {
+  ExploredSet explored(room().map());
+  const Vec2 p{2, 3};
+  explored.add(room().visibility().limited_visibility_polygon(p, 1.0, 1e-3));
+  const WorldSnapshot snap = WorldSnapshot::from_explored_set(room(), explored, {p});
+  ASSERT_FALSE(snap.share(0).empty());
+  EXPECT_NEAR(snap.share(0).length, 2 * kPi, 0.01);  // the sensing circle (chords)
+  // Off-centre in the explored disk: the nearest frontier is to the right.
+  const WorldView view(snap, {{2.6, 3}});
+  StrategyParameters params = defaults();
+  params.sigma = 0.3;
+  const Command c = CentroidalDisCoverage(params).command(view, 0);
+  EXPECT_EQ(c.mode, RobotMode::kExplore);
+  EXPECT_GT(c.velocity_direction.x, 0.99);
+}
+
 // ---------------------------------------------------------------- MinDist
 
 TEST(MinDistStrategy, NearestFrontierPointInAConvexRoom) {
