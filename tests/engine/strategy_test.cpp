@@ -282,6 +282,21 @@ TEST(CentroidalStrategy, SnapshotFromAnExploredSetSteersIntoUnexploredSpace) {
   EXPECT_GT(c.velocity_direction.x, 0.99);
 }
 
+TEST(VoronoiRestriction, TangentWindowsOfTheContractedDomainAreClosed) {
+  // V*ε ends disk-entry sectors at tangent windows where ρ rounds to +∞; the quadrature needs
+  // finite ends. The closed domain has the same area and finite ρ at every sector end.
+  for (Vec2 p : {Vec2{3, 8}, Vec2{9, 2.5}, Vec2{12.5, 7.5}}) {
+    const StarDomain raw = rooms4().contracted().unlimited_domain(p, 0.1);
+    const StarDomain closed = close_tangent_windows(raw);
+    EXPECT_NEAR(area(closed), area(raw), 1e-9);
+    for (const StarSector& s : closed.sectors) {
+      EXPECT_TRUE(std::isfinite(radial_distance(s.bound, p, s.theta_begin)));
+      EXPECT_TRUE(std::isfinite(radial_distance(s.bound, p, s.theta_end)));
+    }
+    EXPECT_NO_THROW(weighted_moments(closed, ConstantDensity(1.0)));
+  }
+}
+
 // ---------------------------------------------------------------- MinDist
 
 TEST(MinDistStrategy, NearestFrontierPointInAConvexRoom) {
@@ -502,6 +517,29 @@ TYPED_TEST(StrategyConformance, CommandsAreFiniteUnitAndInsideQ) {
     EXPECT_LE(norm(v), 0.2 + 1e-12);
   }
   EXPECT_THROW(strategy->command(*scene.view, 3), std::out_of_range);
+  // Same invariants in the ε-contraction (robots are ≥ 0.1 m from every wall).
+  params.epsilon = 0.1;
+  const auto contracted = make_strategy(TypeParam::value, params);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Command c = contracted->command(*scene.view, i);
+    const double len = norm(c.velocity_direction);
+    EXPECT_TRUE(len == 0.0 || std::abs(len - 1.0) < 1e-12) << contracted->name() << " " << i;
+    if (TypeParam::value != StrategyType::kCoverageArea) {
+      EXPECT_NE(rooms4().visibility().locate(c.target), Side::kOutside);
+    }
+  }
+}
+
+TEST(CentroidalStrategy, CoincidentRobotsTheLowerIndexKeepsTheCell) {
+  const std::vector<Vec2> robots{{5, 3}, {5, 3}};
+  const WorldSnapshot snap(rooms4(), {}, all_explored(), robots);
+  const WorldView view(snap, robots);
+  const FallbackStrategy fallback(defaults());
+  EXPECT_GT(fallback.command(view, 0).mass, 1.0);
+  const Command c1 = fallback.command(view, 1);
+  EXPECT_EQ(c1.mass, 0.0);
+  expect_near(c1.target, robots[1], 0.0);
+  EXPECT_EQ(norm(c1.velocity_direction), 0.0);
 }
 
 TEST(StrategyParameters, ImpossibleValuesAreRejected) {

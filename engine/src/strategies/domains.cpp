@@ -14,12 +14,23 @@ namespace {
 
 constexpr double kSwitchTolerance = 1e-12;  // rad
 
+/// ρ of the sector's bound at θ. At the end of a kDiskEntry sector that stops where the ray
+/// becomes tangent to the ε-disk (a window of V*ε), rounding can make the ray miss the disk
+/// (ρ = +∞) within ~1e-8 rad of the end: there the tangent distance √(|c − p|² − ε²), the
+/// limit of the entry distance, is used instead.
+double sector_radius(const StarSector& s, Vec2 p, double theta) {
+  const double t = radial_distance(s.bound, p, theta);
+  if (std::isfinite(t) || s.bound.kind != RadialBound::Kind::kDiskEntry) return t;
+  const Vec2 w = s.bound.c - p;
+  return std::sqrt(std::max(0.0, dot(w, w) - s.bound.r * s.bound.r));
+}
+
 /// Active anchor (index into `anchors`, −1 for none) along direction θ of sector `s`.
 int active_anchor(const GeodesicVoronoi& voronoi, int i,
                   const std::vector<VoronoiAnchor>& anchors, const StarSector& s, Vec2 p,
                   double theta) {
-  const double t_max = radial_distance(s.bound, p, theta);
-  if (!(t_max > 0)) return -1;
+  const double t_max = sector_radius(s, p, theta);
+  if (!(t_max > 0) || !std::isfinite(t_max)) return -1;
   int active = -1;
   voronoi.voronoi_radius(i, anchors, theta, t_max, &active);
   return active;
@@ -60,7 +71,48 @@ void append(StarDomain& out, const StarDomain& part) {
   out.sectors.insert(out.sectors.end(), part.sectors.begin(), part.sectors.end());
 }
 
+/// Boundary between the finite part of a kDiskEntry sector and its rounding zone at the
+/// tangent end `t_inf` (ρ = +∞ there), from a finite interior angle `t_fin`: bisection to
+/// machine resolution.
+double finite_edge(const RadialBound& b, Vec2 p, double t_fin, double t_inf) {
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (t_fin + t_inf);
+    if (mid == t_fin || mid == t_inf) break;
+    (std::isfinite(radial_distance(b, p, mid)) ? t_fin : t_inf) = mid;
+  }
+  return t_fin;
+}
+
 }  // namespace
+
+StarDomain close_tangent_windows(const StarDomain& domain) {
+  const Vec2 p = domain.center;
+  StarDomain out{p, {}};
+  for (const StarSector& s : domain.sectors) {
+    if (s.bound.kind != RadialBound::Kind::kDiskEntry) {
+      out.sectors.push_back(s);
+      continue;
+    }
+    const Vec2 w = s.bound.c - p;
+    const RadialBound tangent =
+        RadialBound::circle(std::sqrt(std::max(0.0, dot(w, w) - s.bound.r * s.bound.r)));
+    const double mid = 0.5 * (s.theta_begin + s.theta_end);
+    if (!std::isfinite(radial_distance(s.bound, p, mid))) {  // a sliver: all of it
+      out.sectors.push_back({s.theta_begin, s.theta_end, tangent});
+      continue;
+    }
+    double a = s.theta_begin, b = s.theta_end;
+    if (!std::isfinite(radial_distance(s.bound, p, a))) {
+      a = finite_edge(s.bound, p, mid, a);
+      out.sectors.push_back({s.theta_begin, a, tangent});
+    }
+    const bool open_end = !std::isfinite(radial_distance(s.bound, p, b));
+    if (open_end) b = finite_edge(s.bound, p, mid, b);
+    out.sectors.push_back({a, b, s.bound});
+    if (open_end) out.sectors.push_back({b, s.theta_end, tangent});
+  }
+  return out;
+}
 
 StarDomain restrict_to_voronoi_cell(const StarDomain& domain, const GeodesicVoronoi& voronoi,
                                     const GeodesicMap& map, int i, double reach,
@@ -102,6 +154,8 @@ StarDomain restrict_to_voronoi_cell(const StarDomain& domain, const GeodesicVoro
     }
     for (const Piece& piece : pieces) {
       if (!(piece.end > piece.begin)) continue;
+      // A sliver inside the rounding zone of a tangency (see sector_radius) has no area.
+      if (!std::isfinite(radial_distance(s.bound, p, 0.5 * (piece.begin + piece.end)))) continue;
       const StarDomain sub{p, {{piece.begin, piece.end, s.bound}}};
       if (piece.anchor < 0) {
         append(out, sub);
@@ -133,9 +187,9 @@ StarDomain centroidal_domain(const WorldView& view, std::size_t i, double range,
     }
     return limited_voronoi_cell(indices.map().boundary, view.positions(), ii, range);
   }
-  const StarDomain visible = std::isinf(range)
-                                 ? indices.contracted().unlimited_domain(p, parameters.epsilon)
-                                 : indices.contracted().domain(p, range, parameters.epsilon);
+  const StarDomain visible = close_tangent_windows(
+      std::isinf(range) ? indices.contracted().unlimited_domain(p, parameters.epsilon)
+                        : indices.contracted().domain(p, range, parameters.epsilon));
   return restrict_to_voronoi_cell(visible, view.voronoi(), indices.geodesic(),
                                   static_cast<int>(i), range, parameters.voronoi_angular_step);
 }

@@ -206,7 +206,8 @@ Command OrientationDisCoverage::do_command(const WorldView& view, std::size_t i)
 
   const StarDomain free =
       indices.contracted().domain(p, parameters_.integration_range, parameters_.epsilon);
-  c.target = p + rho(free, best) * u;
+  const double ahead = rho(free, best);  // +∞ only exactly along a tangent window
+  c.target = p + (std::isfinite(ahead) ? ahead : 0.0) * u;
   return c;
 }
 

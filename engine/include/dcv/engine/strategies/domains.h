@@ -34,8 +34,16 @@ StarDomain restrict_to_voronoi_cell(const StarDomain& domain, const GeodesicVoro
                                     const GeodesicMap& map, int i, double reach,
                                     double angular_step);
 
+/// V*ε (ContractedVisibility) ends a kDiskEntry sector where the ray becomes tangent to an
+/// ε-disk (a window); there rounding makes radial_distance +∞ within ~1e-8 rad of the sector
+/// end, which the quadrature refuses as "unbounded". This replaces each such rounding zone
+/// (located by bisection to machine resolution) by a kCircle sector at the tangent distance
+/// √(|c − p|² − ε²), the limit of ρ at the tangency: the change in area is below
+/// ρ·|Δρ|·Δθ ~ 1e-11 m² per window.
+StarDomain close_tangent_windows(const StarDomain& domain);
+
 /// The centroidal DisCoverage domain of robot i: V_{i,r̄} (4.2) via limited_voronoi_cell in
-/// a convex map (DomainModel kAuto/kVoronoi), else V*ε_{i,r̄} (4.21) ∩ V_i.
+/// a convex map (DomainModel kAuto/kVoronoi), else close_tangent_windows(V*ε_{i,r̄}) (4.21) ∩ V_i.
 /// `range` = r̄ (or the coverage range r). +∞ gives the unlimited set V_i^{*ε} ∩ V_i (fallback,
 /// §4.2.5) — in a convex map with kAuto that is the convex Voronoi cell (Algorithm A.1).
 StarDomain centroidal_domain(const WorldView& view, std::size_t i, double range,
