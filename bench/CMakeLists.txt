@@ -1,14 +1,14 @@
-# Google Benchmark programs for the hot paths (see docs/performance.md).
-# Each: add_executable(dcv_bench_<topic> <topic>_bench.cpp) linked to benchmark::benchmark_main.
-add_executable(dcv_bench_geodesic geodesic_bench.cpp)
-target_link_libraries(dcv_bench_geodesic PRIVATE dcv::engine benchmark::benchmark_main)
-dcv_target_warnings(dcv_bench_geodesic)
-add_executable(dcv_bench_visibility visibility_bench.cpp)
-target_link_libraries(dcv_bench_visibility PRIVATE dcv::engine CGAL::CGAL benchmark::benchmark_main)
-dcv_target_warnings(dcv_bench_visibility)
-add_executable(dcv_bench_quadrature quadrature_bench.cpp)
-target_link_libraries(dcv_bench_quadrature PRIVATE dcv::engine benchmark::benchmark_main)
-dcv_target_warnings(dcv_bench_quadrature)
-add_executable(dcv_bench_explored_set explored_set_bench.cpp)
-target_link_libraries(dcv_bench_explored_set PRIVATE dcv::engine benchmark::benchmark_main)
-dcv_target_warnings(dcv_bench_explored_set)
+# Google Benchmark programs for the hot paths (figures in docs/performance.md).
+# dcv_add_benchmark(topic [extra libraries...]): build/bench/dcv_bench_<topic> from <topic>_bench.cpp.
+function(dcv_add_benchmark topic)
+  add_executable(dcv_bench_${topic} ${topic}_bench.cpp)
+  target_link_libraries(dcv_bench_${topic} PRIVATE dcv::engine ${ARGN} benchmark::benchmark_main)
+  target_compile_definitions(dcv_bench_${topic} PRIVATE DCV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  dcv_target_warnings(dcv_bench_${topic})
+endfunction()
+
+dcv_add_benchmark(geodesic)
+dcv_add_benchmark(visibility CGAL::CGAL)  # the exact-boolean baseline uses CGAL directly
+dcv_add_benchmark(quadrature)
+dcv_add_benchmark(explored_set)
+dcv_add_benchmark(frontier_centroid)

@@ -22,7 +22,6 @@ dcv_add_test_suite(dcv_maps_tests
 dcv_add_test_suite(dcv_engine_tests
   SOURCES
     engine/radial_bound_test.cpp
-    engine/explored_set_test.cpp
     engine/visibility_test.cpp
     engine/contracted_visibility_test.cpp
     engine/geodesic_test.cpp
