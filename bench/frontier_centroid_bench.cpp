@@ -51,7 +51,7 @@ const Scene& scene(int which) {
   static const Scene rooms(load_map(std::string(DCV_SOURCE_DIR) + "/maps/library/four_rooms_15x10.json"),
                            {{2, 2}, {2.6, 2.3}, {3.2, 2.6}});
   static const Scene field(make_obstacle_field(40, 40, 8, 8, 16, 1),
-                           {{1, 1}, {1.5, 1.2}, {2.0, 1.4}});
+                           {{0.25, 0.25}, {1.0, 0.25}, {1.75, 0.25}});  // bottom corridor
   return which == 0 ? rooms : field;
 }
 

@@ -5,6 +5,7 @@
 
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct ImportOptions {
   std::string name;
   std::string keep = "largest";
   std::vector<double> point;
+  bool json = false;
 };
 
 }  // namespace
@@ -48,6 +50,7 @@ void add_import_grid_command(CLI::App& app) {
   cmd->add_option("--point", opt->point, "x,y of a point in the component to keep [m]")
       ->delimiter(',')
       ->expected(2);
+  cmd->add_flag("--json", opt->json, "Machine-readable summary of the written map");
   cmd->callback([opt] {
     GridImportOptions options;
     options.name = opt->name;
@@ -76,6 +79,13 @@ void add_import_grid_command(CLI::App& app) {
     save_map(map, opt->out);
     std::size_t vertices = map.boundary.size();
     for (const Ring& o : map.obstacles) vertices += o.size();
+    if (opt->json) {
+      const nlohmann::ordered_json j{{"out", opt->out},        {"name", map.name},
+                                     {"area", free_area(map)}, {"vertices", vertices},
+                                     {"obstacles", map.obstacles.size()}, {"notes", notes}};
+      std::cout << j.dump(2) << "\n";
+      return;
+    }
     std::cout << opt->out << ": wrote " << map.name << ", area " << fixed(free_area(map), 4)
               << " m^2, " << vertices << " vertices, " << map.obstacles.size()
               << " obstacles\n";

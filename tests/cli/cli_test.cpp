@@ -42,6 +42,18 @@ TEST(CliValidate, EveryLibraryMapIsValid) {
       << r.out;
 }
 
+TEST(CliValidate, JsonReportsEveryFileAndKeepsExitCode) {
+  const CliResult r = run_cli(
+      "validate maps/library/convex_15x10.json tests/data/maps/zero_area.json --json");
+  EXPECT_EQ(r.exit_code, 2);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_TRUE(j[0]["valid"].get<bool>());
+  EXPECT_NEAR(j[0]["area"].get<double>(), 150.0, 1e-12);
+  EXPECT_FALSE(j[1]["valid"].get<bool>());
+  EXPECT_NE(j[1]["error"].get<std::string>().find("obstacles[0]: zero area"), std::string::npos);
+}
+
 struct CorpusRow {
   std::string file;
   bool loads = false;
@@ -166,6 +178,10 @@ TEST(CliImportGrid, AsciiGridToMapAndBack) {
   const CliResult r =
       run_cli("import-grid --ascii " + (dir / "grid.txt").string() + " --resolution 0.5 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CliResult again = run_cli("import-grid --ascii " + (dir / "grid.txt").string() +
+                                  " --resolution 0.5 --json --out " + out);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out)["vertices"], 8);
   const CliResult v = run_cli("info " + out + " --json");
   ASSERT_EQ(v.exit_code, 0) << v.err;
   const nlohmann::json j = nlohmann::json::parse(v.out);
