@@ -4,27 +4,21 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "dcv/engine/geodesic.h"
 #include "dcv/engine/voronoi.h"
 #include "dcv/maps/generated_maps.h"
+#include "dcv/maps/map_io.h"
 
 namespace dcv {
 namespace {
 
+/// The thesis's four-room map, from the map library (the same file the CLI loads).
 PolygonMap four_rooms() {
-  PolygonMap m;
-  m.boundary = {{0, 0},     {7.4, 0},   {7.4, 1},   {7.6, 1},    {7.6, 0},  {15, 0},   {15, 4.9},
-                {13.5, 4.9}, {13.5, 5.1}, {15, 5.1},  {15, 10},    {7.6, 10}, {7.6, 9},  {7.4, 9},
-                {7.4, 10},  {0, 10},    {0, 5.1},   {1.5, 5.1},  {1.5, 4.9}, {0, 4.9}};
-  Ring cross = {{7.4, 4},   {7.6, 4},   {7.6, 4.9}, {10.5, 4.9}, {10.5, 5.1}, {7.6, 5.1},
-                {7.6, 6},   {7.4, 6},   {7.4, 5.1}, {4.5, 5.1},  {4.5, 4.9},  {7.4, 4.9}};
-  std::reverse(cross.begin(), cross.end());
-  m.obstacles = {cross};
-  return m;
+  return load_map(std::string(DCV_SOURCE_DIR) + "/maps/library/four_rooms_15x10.json");
 }
 
 struct Scene {

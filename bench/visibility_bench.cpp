@@ -14,24 +14,21 @@
 #include <iterator>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "dcv/engine/contracted_visibility.h"
 #include "dcv/engine/visibility.h"
 #include "dcv/maps/generated_maps.h"
+#include "dcv/maps/map_io.h"
 #include "dcv/maps/kernel.h"
 
 namespace dcv {
 namespace {
 
+/// The thesis's four-room map, from the map library (the same file the CLI loads).
 PolygonMap four_rooms() {
-  PolygonMap m;
-  m.boundary = {{0, 0},     {7.4, 0},    {7.4, 1},  {7.6, 1},  {7.6, 0},   {15, 0},   {15, 4.9},
-                {13.5, 4.9}, {13.5, 5.1}, {15, 5.1}, {15, 10},  {7.6, 10},  {7.6, 9},  {7.4, 9},
-                {7.4, 10},  {0, 10},     {0, 5.1},  {1.5, 5.1}, {1.5, 4.9}, {0, 4.9}};
-  m.obstacles = {{{7.4, 4.9}, {4.5, 4.9}, {4.5, 5.1}, {7.4, 5.1}, {7.4, 6}, {7.6, 6},
-                  {7.6, 5.1}, {10.5, 5.1}, {10.5, 4.9}, {7.6, 4.9}, {7.6, 4}, {7.4, 4}}};
-  return m;
+  return load_map(std::string(DCV_SOURCE_DIR) + "/maps/library/four_rooms_15x10.json");
 }
 
 /// A map with its indices and 64 query points in Q_0.1 (seeded).
