@@ -5,6 +5,7 @@ add_library(dcv_cli STATIC
   cmd_bounds.cpp
   cmd_import_grid.cpp
   cmd_info.cpp
+  cmd_run.cpp
   cmd_validate.cpp
   run_config_json.cpp
   svg_picture.cpp

@@ -19,5 +19,6 @@ void add_validate_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_bounds_command(CLI::App& app);
 void add_import_grid_command(CLI::App& app);
+void add_run_command(CLI::App& app);
 
 }  // namespace dcv::cli

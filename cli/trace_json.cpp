@@ -41,6 +41,10 @@ nlohmann::ordered_json trace_to_json(const RunConfig& config, const PolygonMap& 
                                      const Trace& trace) {
   nlohmann::ordered_json j;
   j["config"] = config_to_json(config);
+  // Output destinations are not part of the run: the same run written to two files gives
+  // byte-identical traces.
+  j["config"].erase("out");
+  j["config"].erase("svg");
   j["map"] = {{"name", map.name}, {"hash", map_content_hash(map)}};
   j["engine"] = {{"name", "discoverage"}, {"version", DCV_VERSION}};
   auto& samples = j["samples"] = nlohmann::ordered_json::array();

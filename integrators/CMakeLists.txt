@@ -2,6 +2,11 @@ add_library(dcv_integrators
   src/cvode_integrator.cpp
   src/run_config.cpp
   src/trace.cpp
+  src/closed_loop_model.cpp
+  src/random_starts.cpp
+  src/exploration_loop.cpp
+  src/discrete_run.cpp
+  src/continuous_run.cpp
 )
 add_library(dcv::integrators ALIAS dcv_integrators)
 target_include_directories(dcv_integrators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

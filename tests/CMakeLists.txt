@@ -39,6 +39,7 @@ dcv_add_test_suite(dcv_engine_tests
 dcv_add_test_suite(dcv_integrators_tests
   SOURCES
     integrators/cvode_integrator_test.cpp
+    integrators/exploration_test.cpp
   LIBS dcv::integrators)
 
 dcv_add_test_suite(dcv_analysis_tests
@@ -51,5 +52,6 @@ dcv_add_test_suite(dcv_cli_tests
     cli/cli_harness.cpp
     cli/cli_test.cpp
     cli/run_config_test.cpp
+    cli/run_command_test.cpp
   LIBS dcv_cli)
 add_dependencies(dcv_cli_tests discoverage)

@@ -100,6 +100,10 @@ void validate(const RunConfig& c, const std::string& where) {
     require(std::isfinite(c.start[i].x) && std::isfinite(c.start[i].y), where,
             ("start[" + std::to_string(i) + "]").c_str(), "coordinates must be finite");
   }
+  require(c.dynamics == DynamicsKind::kNormalised || c.dynamics == DynamicsKind::kSingleIntegrator,
+          where, "dynamics",
+          std::string("dynamics ") + to_string(c.dynamics) +
+              " not implemented yet (use normalised or single-integrator)");
   require_positive(c.sensing_range, where, "sensing_range");
   require_positive(c.integration_range, where, "integration_range");
   require(std::isfinite(c.epsilon) && c.epsilon >= 0.0, where, "epsilon",

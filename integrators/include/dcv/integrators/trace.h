@@ -9,11 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "dcv/engine/strategy.h"
 #include "dcv/maps/vec2.h"
 
 namespace dcv {
 
-enum class RobotMode { kExplore, kFallback };
+// RobotMode (explore / fallback) is the engine's (dcv/engine/strategy.h).
 
 /// Why a run ended (an outcome of the algorithm, not an error: STYLE.md §9).
 enum class RunStatus {

@@ -1,0 +1,110 @@
+#pragma once
+/// \file
+/// The closed loop of Fig. 4.8 run in time: the closed-loop model ẋ = F(x; S) with the
+/// explored set frozen between mapping updates (Assumption 4.1), the continuous-time run
+/// (CVODE, stop-and-reinitialise at every mapping update, root functions for the separatrix
+/// of Cor. 4.2/4.4), the discrete-time iteration of section 5.2, and the start positions.
+/// See docs/time-integration.md ("Exploration runs") and docs/run-config.md.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dcv/engine/explored_set.h"
+#include "dcv/engine/strategy.h"
+#include "dcv/engine/world_snapshot.h"
+#include "dcv/integrators/ode_system.h"
+#include "dcv/integrators/run_config.h"
+#include "dcv/integrators/trace.h"
+
+namespace dcv {
+
+/// The engine's strategy type and parameters for a run config (r̄, ε, σ, θ, density,
+/// heading search; the integration domain is chosen automatically, eq. 4.1 vs 4.22).
+StrategyType strategy_type(StrategyKind kind);
+StrategyParameters strategy_parameters(const RunConfig& config);
+
+/// How a Command becomes ṗ_i (the dynamics block of Fig. 4.8).
+struct ControlSettings {
+  DynamicsKind dynamics = DynamicsKind::kNormalised;
+  double speed = 0.2;      ///< v (normalised law of section 5.2)
+  double gain = 1.0;       ///< k of u = −k ∂H/∂p (3.13), folded convention
+  double max_speed = 0.2;  ///< u_max of the saturation (3.13)
+  /// Upper bound of ‖ṗ_i‖ (v or u_max): bounds the path travelled in a step.
+  double speed_bound() const;
+};
+ControlSettings control_settings(const RunConfig& config);
+
+/// ṗ_i for one command: normalised_velocity (kNormalised: constant speed v toward the
+/// target, fallback law of section 5.2.2) or single_integrator_velocity (kSingleIntegrator).
+/// \throws std::invalid_argument for the dynamics that have state of their own (unicycle,
+///         double integrator), which the closed loop does not implement yet.
+Vec2 control_velocity(const Command& command, const ControlSettings& control);
+
+/// The closed-loop model for one frozen snapshot: state x = (p_1x, p_1y, …, p_Nx, p_Ny),
+/// ẋ_i = control_velocity(strategy.command(WorldView(snapshot, p), i)). One event per robot,
+/// "separatrix[i]", g_i = ‖∂H_i/∂p_i‖ − threshold (falling), armed only while the robot's
+/// (frozen) share s̃_i is non-empty (g_i ≡ 1 otherwise). A state outside Q (a trial state of
+/// the solver) makes rhs throw RecoverableRhsError, and disarms the events.
+/// Immutable; keeps references to the snapshot and the strategy.
+class ClosedLoopModel final : public OdeSystem {
+ public:
+  ClosedLoopModel(const WorldSnapshot& snapshot, const Strategy& strategy,
+                  ControlSettings control, std::vector<double> headings,
+                  double gradient_threshold);
+  int dimension() const override;
+  void rhs(double t, std::span<const double> x, std::span<double> dxdt) const override;
+  std::vector<EventSpec> events() const override;
+  void event_values(double t, std::span<const double> x, std::span<double> g) const override;
+
+  /// Every robot's command at state x (one WorldView). \throws what Strategy::command throws.
+  std::vector<Command> commands(std::span<const double> x) const;
+
+ private:
+  const WorldSnapshot* snapshot_;
+  const Strategy* strategy_;
+  ControlSettings control_;
+  std::vector<double> headings_;
+  double threshold_;
+};
+
+/// Packs / unpacks the ODE state.
+std::vector<double> pack_positions(const std::vector<Vec2>& positions);
+std::vector<Vec2> unpack_positions(std::span<const double> x);
+
+/// Is p in Q_ε: strictly inside Q (exact locate) and dist(p, ∂Q) ≥ ε?
+bool in_q_epsilon(const MapIndices& indices, Vec2 p, double epsilon);
+
+/// N positions uniform in Q_ε: rejection sampling in the bounding box of Q with a
+/// std::mt19937_64 seeded by `seed` and a portable uniform mapping ((bits >> 11)·2⁻⁵³),
+/// so the same seed gives the same starts on every platform.
+/// \throws std::runtime_error if 10⁶ draws per robot find no point (Q_ε nearly empty).
+std::vector<Vec2> random_starts(const MapIndices& indices, int robots, double epsilon,
+                                std::uint64_t seed);
+
+/// The starts of a run: random (config.robots set, no config.start), else config.start,
+/// else the map's start points. \throws InputError(where, "start[i]", …) for a start
+/// outside Q_ε, or "start" when the map has none and no robots/start are configured.
+std::vector<Vec2> start_positions(const RunConfig& config, const MapIndices& indices,
+                                  const std::string& where);
+
+/// Everything a run produces: the trace and the final explored set (for the picture).
+struct ExplorationResult {
+  Trace trace;
+  ExploredSet explored;
+  std::vector<Vec2> final_positions;
+};
+
+/// Runs the closed loop in config.time mode from `starts` (docs/time-integration.md).
+/// Never throws for an outcome of the algorithm: a solver or model failure ends the run
+/// with RunStatus::kSolverFailure and the trace so far. \pre validate(config) passed.
+ExplorationResult run_exploration(const RunConfig& config, const MapIndices& indices,
+                                  const std::vector<Vec2>& starts);
+ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indices,
+                                 const std::vector<Vec2>& starts);
+ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indices,
+                               const std::vector<Vec2>& starts);
+
+}  // namespace dcv

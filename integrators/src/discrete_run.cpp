@@ -1,0 +1,83 @@
+// Discrete time (section 5.2): p^{k+1} = p^k + v·u^k/‖u^k‖ (MinDist, centroidal and
+// orientation DisCoverage) and the fallback law p^{k+1} = p^k + v·u^k, ‖u^k‖ ≤ 1 (5.2.2),
+// one mapping update per iteration; time counted in iterations.
+#include <cmath>
+#include <exception>
+
+#include "exploration_loop.h"
+
+namespace dcv {
+
+ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indices,
+                               const std::vector<Vec2>& starts) {
+  detail::ExplorationLoop loop(config, indices);
+  std::vector<Vec2> p = starts;
+  double t = 0.0;
+  long next_sample = 1;
+  const auto take_samples = [&] {
+    while (static_cast<double>(next_sample) * config.sample_spacing <= t) {
+      loop.sample(t, p);  // the iterate is constant between iterations
+      ++next_sample;
+    }
+  };
+  try {
+    loop.sense(p);
+    loop.rebuild(t, p);
+    loop.sample(t, p);
+    while (true) {
+      if (loop.explored()) break;
+      if (loop.stalled(t)) {
+        if (loop.trace().samples.back().t < t) loop.sample(t, p);
+        return loop.finish(t, RunStatus::kStalled,
+                           "no progress with frontier left (docs/time-integration.md)", p);
+      }
+      if (t >= config.t_max) {
+        if (loop.trace().samples.back().t < t) loop.sample(t, p);
+        return loop.finish(t, RunStatus::kTMax, "t_max reached with frontier left", p);
+      }
+      const WorldView view(loop.snapshot(), p, loop.headings());
+      std::vector<Vec2> next = p;
+      double longest = 0.0;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const Command c = loop.strategy().command(view, i);
+        // A robot with frontier left whose gradient vanished sits on a separatrix
+        // (Cor. 4.2/4.4): the seeded perturbation replaces its step.
+        if (!loop.snapshot().share(i).empty() &&
+            c.gradient_norm < config.separatrix.gradient_threshold &&
+            config.strategy != StrategyKind::kOrientation) {
+          next[i] = loop.perturb(t, i, p[i]);
+        } else {
+          next[i] = loop.admissible_move(p[i], control_velocity(c, loop.control()));
+        }
+        longest = std::max(longest, distance(p[i], next[i]));
+      }
+      // Sense along the step at spacing ≤ mapping_spacing (the end point included).
+      const int pieces = std::max(1, static_cast<int>(std::ceil(longest /
+                                                                config.solver.mapping_spacing)));
+      for (int k = 1; k <= pieces; ++k) {
+        const double s = static_cast<double>(k) / pieces;
+        std::vector<Vec2> q(p.size());
+        for (std::size_t i = 0; i < p.size(); ++i) q[i] = p[i] + s * (next[i] - p[i]);
+        loop.sense(q);
+      }
+      p = std::move(next);
+      t += 1.0;
+      ++loop.trace().solver.steps;
+      ++loop.trace().solver.rhs_evaluations;
+      loop.rebuild(t, p);
+      take_samples();
+    }
+  } catch (const std::exception& e) {
+    return loop.finish(t, RunStatus::kSolverFailure, e.what(), p);
+  }
+  if (loop.trace().samples.back().t < t) loop.sample(t, p);
+  return loop.finish(t, RunStatus::kExplored, "explored fraction reached the target", p);
+}
+
+ExplorationResult run_exploration(const RunConfig& config, const MapIndices& indices,
+                                  const std::vector<Vec2>& starts) {
+  return config.time == TimeMode::kDiscrete ? run_discrete(config, indices, starts)
+                                            : run_continuous(config, indices, starts);
+}
+
+}  // namespace dcv

@@ -1,0 +1,158 @@
+// Shared machinery of the exploration runs (see exploration_loop.h).
+#include "exploration_loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace dcv::detail {
+namespace {
+
+std::string fraction_name(double f) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%g", f);
+  return buf;
+}
+
+}  // namespace
+
+ExplorationLoop::ExplorationLoop(const RunConfig& config, const MapIndices& indices)
+    : config_(config),
+      indices_(indices),
+      strategy_(make_strategy(strategy_type(config.strategy), strategy_parameters(config))),
+      control_(control_settings(config)),
+      explored_(indices.map()),
+      rng_(config.seed) {}
+
+void ExplorationLoop::sense(const std::vector<Vec2>& positions) {
+  for (const Vec2& p : positions) {
+    explored_.add(indices_.visibility().limited_visibility_polygon(p, config_.sensing_range,
+                                                                   config_.sagitta));
+    ++trace_.solver.mapping_updates;
+  }
+}
+
+void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
+  snapshot_.emplace(WorldSnapshot::from_explored_set(indices_, explored_, positions));
+  const std::size_t n = positions.size();
+  if (headings_.empty()) headings_.assign(n, 0.0);
+  // Fallback/resume switches: shares are frozen between mapping updates, so a share can
+  // only become empty or non-empty here.
+  const bool first = share_empty_.empty();
+  share_empty_.resize(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool empty = snapshot_->share(i).empty();
+    if (!first && empty != share_empty_[i]) {
+      trace_.events.push_back({t, empty ? "fallback" : "resume", static_cast<int>(i),
+                               empty ? "frontier share became empty"
+                                     : "frontier share became non-empty"});
+      if (empty) ++trace_.solver.fallback_switches;
+    } else if (first && empty) {
+      trace_.events.push_back({t, "fallback", static_cast<int>(i), "no frontier share at start"});
+    }
+    share_empty_[i] = empty;
+  }
+  fraction_ = explored_.explored_fraction();
+  for (std::size_t k = 0; k < kMilestoneFractions.size(); ++k) {
+    const double f = k + 1 == kMilestoneFractions.size() ? config_.target_fraction
+                                                         : kMilestoneFractions[k];
+    if (!trace_.milestones[k] && fraction_ >= f) {
+      trace_.milestones[k] = t;
+      trace_.events.push_back({t, "milestone", -1, fraction_name(kMilestoneFractions[k])});
+    }
+  }
+  // The orientation strategy follows its local maximum from the current heading
+  // (Remark 4.17): the heading is part of the loop's state, updated at mapping updates.
+  if (config_.strategy == StrategyKind::kOrientation) {
+    const WorldView view(*snapshot_, positions, headings_);
+    for (std::size_t i = 0; i < n; ++i) headings_[i] = strategy_->command(view, i).heading;
+  }
+  // Stall watch: progress (area or motion) moves the checkpoint.
+  bool progress = check_positions_.empty() || fraction_ > check_fraction_ + 1e-9;
+  for (std::size_t i = 0; i < n && !progress; ++i) {
+    progress = distance(positions[i], check_positions_[i]) > stall_radius();
+  }
+  if (progress) {
+    check_t_ = t;
+    check_fraction_ = fraction_;
+    check_positions_ = positions;
+    check_perturbations_ = 0;
+  }
+}
+
+double ExplorationLoop::stall_radius() const {
+  const double dt = config_.time == TimeMode::kDiscrete ? 1.0 : config_.solver.max_step;
+  return std::max(0.5 * config_.integration_range, 2.0 * control_.speed_bound() * dt);
+}
+
+double ExplorationLoop::stall_window() const {
+  const double dt = config_.time == TimeMode::kDiscrete ? 1.0 : config_.solver.max_step;
+  return std::max(10.0 * stall_radius() / control_.speed_bound(), 20.0 * dt);
+}
+
+bool ExplorationLoop::stalled(double t) const {
+  if (explored() || snapshot_->frontier().empty()) return false;
+  return t - check_t_ >= stall_window() || check_perturbations_ >= kStallPerturbations;
+}
+
+void ExplorationLoop::sample(double t, const std::vector<Vec2>& positions) {
+  const WorldView view(*snapshot_, positions, headings_);
+  TraceSample s;
+  s.t = t;
+  s.explored_fraction = fraction_;
+  int unemployed = 0;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Command c = strategy_->command(view, i);
+    RobotSample r;
+    r.position = positions[i];
+    r.heading = c.heading;
+    r.mode = c.mode;
+    r.target = c.target;
+    r.gradient_norm = c.gradient_norm;
+    r.H = c.H;
+    r.frontier_length = c.frontier_length;
+    s.H += c.H;
+    if (snapshot_->share(i).empty()) ++unemployed;
+    s.robots.push_back(r);
+  }
+  s.unemployment = explored() ? 0.0 : static_cast<double>(unemployed) / positions.size();
+  trace_.samples.push_back(std::move(s));
+}
+
+bool ExplorationLoop::admissible(Vec2 from, Vec2 to) const {
+  return in_q_epsilon(indices_, to, config_.epsilon) &&
+         indices_.visibility().visibility_side(from, to) != Side::kOutside;
+}
+
+Vec2 ExplorationLoop::admissible_move(Vec2 p, Vec2 d) const {
+  for (int k = 0; k < 30; ++k, d = 0.5 * d) {
+    if (admissible(p, p + d)) return p + d;
+  }
+  return p;
+}
+
+Vec2 ExplorationLoop::perturb(double t, std::size_t i, Vec2 p) {
+  const double u = static_cast<double>(rng_() >> 11) * 0x1.0p-53;  // portable uniform [0,1)
+  const double a = 2.0 * std::numbers::pi * u;
+  const double m = config_.separatrix.perturbation;
+  const Vec2 q = admissible_move(p, Vec2{m * std::cos(a), m * std::sin(a)});
+  trace_.events.push_back({t, "separatrix", static_cast<int>(i),
+                           "perturbed by " + std::to_string(distance(p, q)) + " m"});
+  ++trace_.solver.separatrix_perturbations;
+  ++check_perturbations_;
+  return q;
+}
+
+ExplorationResult ExplorationLoop::finish(double t, RunStatus status, std::string message,
+                                          const std::vector<Vec2>& positions) {
+  if (status == RunStatus::kStalled || status == RunStatus::kSolverFailure) {
+    trace_.events.push_back({t, to_string(status), -1, message});
+  }
+  trace_.status = status;
+  trace_.status_message = std::move(message);
+  trace_.final_time = t;
+  return ExplorationResult{std::move(trace_), std::move(explored_), positions};
+}
+
+}  // namespace dcv::detail

@@ -1,0 +1,78 @@
+#pragma once
+// Private: what the continuous and the discrete run share — the explored set, the frozen
+// snapshot, mapping updates, fallback/resume switches, milestones, samples, the stall
+// criterion and the seeded separatrix perturbation (docs/time-integration.md).
+
+#include <memory>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "dcv/integrators/exploration.h"
+
+namespace dcv::detail {
+
+class ExplorationLoop {
+ public:
+  ExplorationLoop(const RunConfig& config, const MapIndices& indices);
+
+  const RunConfig& config() const { return config_; }
+  const MapIndices& indices() const { return indices_; }
+  const Strategy& strategy() const { return *strategy_; }
+  const ControlSettings& control() const { return control_; }
+  const WorldSnapshot& snapshot() const { return *snapshot_; }
+  Trace& trace() { return trace_; }
+  const std::vector<double>& headings() const { return headings_; }
+
+  /// S ← S ∪ V*_r(p_i) for every robot (Def. 2.11, sagitta from the config).
+  void sense(const std::vector<Vec2>& positions);
+  /// New snapshot at `positions` (time t): records fallback/resume switches (a share
+  /// becoming empty / non-empty), milestones, updates the stall watch and the headings.
+  void rebuild(double t, const std::vector<Vec2>& positions);
+  /// A trace sample at time t with the current snapshot.
+  void sample(double t, const std::vector<Vec2>& positions);
+
+  bool explored() const { return fraction_ >= config_.target_fraction; }
+  /// Stall criterion (docs/time-integration.md): frontier left, and since the last
+  /// progress checkpoint either no robot moved farther than stall_radius() and the explored
+  /// fraction grew by ≤ 1e-9 for stall_window() time, or kStallPerturbations separatrix
+  /// perturbations were made.
+  bool stalled(double t) const;
+  double stall_radius() const;
+  double stall_window() const;
+
+  /// The seeded separatrix perturbation of robot i (Cor. 4.2/4.4): a random direction,
+  /// magnitude config.separatrix.perturbation, halved until p' is in Q_ε and [p, p'] ⊂ Q.
+  /// Returns p unchanged if 30 halvings do not succeed. Records the event.
+  Vec2 perturb(double t, std::size_t i, Vec2 p);
+
+  /// p + d if that point is in Q_ε and [p, p + d] ⊂ Q, else with d halved (≤ 30 times).
+  Vec2 admissible_move(Vec2 p, Vec2 d) const;
+
+  ExplorationResult finish(double t, RunStatus status, std::string message,
+                           const std::vector<Vec2>& positions);
+
+  static constexpr int kStallPerturbations = 5;
+
+ private:
+  bool admissible(Vec2 from, Vec2 to) const;
+
+  const RunConfig& config_;
+  const MapIndices& indices_;
+  std::unique_ptr<Strategy> strategy_;
+  ControlSettings control_;
+  ExploredSet explored_;
+  std::optional<WorldSnapshot> snapshot_;
+  std::vector<double> headings_;
+  std::vector<bool> share_empty_;
+  double fraction_ = 0.0;
+  Trace trace_;
+  std::mt19937_64 rng_;
+  // Stall watch: the last progress checkpoint.
+  double check_t_ = 0.0;
+  double check_fraction_ = 0.0;
+  std::vector<Vec2> check_positions_;
+  int check_perturbations_ = 0;
+};
+
+}  // namespace dcv::detail

@@ -1,0 +1,98 @@
+// `discoverage run`: outputs, determinism, bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "cli_harness.h"
+
+namespace dcv::test {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dcv_run_test_" + name);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+const std::string kShortRun =
+    "run --map maps/library/four_rooms_15x10.json --time discrete --t-max 6 --seed 3 ";
+
+TEST(CliRun, WritesTraceAndPictureAndSummary) {
+  const auto dir = scratch("outputs");
+  const std::string trace = (dir / "trace.json").string();
+  const std::string svg = (dir / "picture.svg").string();
+  const CliResult r = run_cli(kShortRun + "--out " + trace + " --svg " + svg);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("status t_max"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mapping updates"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(trace));
+  for (const char* key : {"config", "map", "engine", "samples", "events", "milestones", "solver",
+                          "status"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["status"], "t_max");
+  EXPECT_EQ(j["map"]["name"], "four_rooms_15x10");
+  ASSERT_EQ(j["samples"].size(), 7u);  // t = 0 … 6
+  EXPECT_EQ(j["samples"][0]["robots"].size(), 3u);
+  EXPECT_EQ(j["solver"]["steps"], 6);
+  EXPECT_TRUE(j["milestones"].contains("0.9"));
+  const std::string picture = slurp(svg);
+  EXPECT_NE(picture.find("<svg"), std::string::npos);
+  EXPECT_NE(picture.find("</svg>"), std::string::npos);
+}
+
+TEST(CliRun, SameConfigAndSeedGiveByteIdenticalTraces) {
+  const auto dir = scratch("determinism");
+  const std::string a = (dir / "a.json").string(), b = (dir / "b.json").string();
+  const std::string args = kShortRun + "--robots 2 --strategy mindist --out ";
+  ASSERT_EQ(run_cli(args + a).exit_code, 0);
+  ASSERT_EQ(run_cli(args + b).exit_code, 0);
+  const std::string ta = slurp(a), tb = slurp(b);
+  ASSERT_FALSE(ta.empty());
+  EXPECT_EQ(ta, tb);
+}
+
+TEST(CliRun, ConfigFileAndFlagsOverrideIt) {
+  const auto dir = scratch("config");
+  const auto cfg = dir / "run.json";
+  std::ofstream(cfg) << R"({"map": "maps/library/convex_15x10.json", "time": "discrete",
+                           "t_max": 5, "start": [[2, 2]]})";
+  const std::string trace = (dir / "trace.json").string();
+  const CliResult r = run_cli("run --config " + cfg.string() + " --t-max 3 --out " + trace);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(trace));
+  EXPECT_EQ(j["config"]["t_max"], 3.0);
+  EXPECT_EQ(j["final_time"], 3.0);
+}
+
+TEST(CliRun, BadConfigIsExitTwoNamingTheKey) {
+  const auto dir = scratch("bad");
+  const auto cfg = dir / "run.json";
+  std::ofstream(cfg) << R"({"map": "maps/library/convex_15x10.json", "sigma_typo": 1})";
+  const CliResult r = run_cli("run --config " + cfg.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("sigma_typo"), std::string::npos) << r.err;
+  const CliResult s = run_cli(kShortRun + "--sigma -1");
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_NE(s.err.find("sigma"), std::string::npos) << s.err;
+  const CliResult d = run_cli(kShortRun + "--dynamics unicycle");
+  EXPECT_EQ(d.exit_code, 2);
+  EXPECT_NE(d.err.find("not implemented yet"), std::string::npos) << d.err;
+  const CliResult p = run_cli(kShortRun + "--start 0.1,0.1 --epsilon 0.5");
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("start[0]"), std::string::npos) << p.err;
+}
+
+}  // namespace
+}  // namespace dcv::test
