@@ -187,6 +187,30 @@ BMulti checked_union(const BMulti& a, const BMulti& b) {
   throw std::runtime_error("ExploredSet: polygon union failed its consistency check");
 }
 
+/// |a ∩ b| where a only ever grows between calls (the tile's U) and b is fixed (Q ∩ core),
+/// so the result must lie in [previous, min(|a|, |b|)] up to rounding. Boost.Geometry's
+/// intersection occasionally returns a valid but wrong result on near-degenerate input (seen
+/// in four rooms: a whole tile's area lost); each candidate is checked against these bounds
+/// and the next route is tried: swapped operands, then |a| − |a \ b|. All failing is an
+/// error, never a silent decrease of the explored area.
+double checked_intersection_area(const BMulti& a, const BMulti& b, double previous) {
+  const double area_a = bg::area(a), area_b = bg::area(b);
+  const double slack = 1e-9 * (area_a + area_b) + 1e-15;
+  const double upper = std::min(area_a, area_b) + slack;
+  auto plausible = [&](double v) { return v >= previous - slack && v <= upper; };
+  BMulti i;
+  bg::intersection(a, b, i);
+  if (bg::is_valid(i) && plausible(bg::area(i))) return bg::area(i);
+  BMulti swapped;
+  bg::intersection(b, a, swapped);
+  if (bg::is_valid(swapped) && plausible(bg::area(swapped))) return bg::area(swapped);
+  BMulti outside;
+  bg::difference(a, b, outside);
+  const double by_difference = area_a - bg::area(outside);
+  if (bg::is_valid(outside) && plausible(by_difference)) return std::max(previous, by_difference);
+  throw std::runtime_error("ExploredSet: explored-area intersection failed its consistency check");
+}
+
 }  // namespace explored
 
 double polyline_length(const Polyline& polyline) {
@@ -257,13 +281,15 @@ void ExploredSet::Impl::refresh(Tile& t) const {
     t.s_area = 0.0;
     return;
   }
-  BMulti clipped;
+  BMulti core;
   if (t.kind == TileKind::kAllFree) {
-    bg::intersection(t.u, make_box(t.x0, t.y0, t.x1, t.y1), clipped);
+    BPolygon box;
+    bg::convert(make_box(t.x0, t.y0, t.x1, t.y1), box);
+    core.push_back(std::move(box));
   } else {
-    bg::intersection(t.u, t.q_core, clipped);
+    core = t.q_core;
   }
-  t.s_area = bg::area(clipped);
+  t.s_area = explored::checked_intersection_area(t.u, core, t.s_area);
   for (const BPolygon& poly : t.u) {
     extract_ring(t, poly.outer(), t.frontier);
     for (const BRing& inner : poly.inners()) extract_ring(t, inner, t.frontier);

@@ -20,6 +20,8 @@ namespace dcv::explored {
 /// rescaling occasionally drops parts of a valid operand) it retries with Boost's integer
 /// rescaling (explored_set_union_fallback.cpp). \throws std::runtime_error if both fail.
 BMulti checked_union(const BMulti& a, const BMulti& b);
+/// |a ∩ b| for a growing a and a fixed b: checked to lie in [previous, min(|a|, |b|)].
+double checked_intersection_area(const BMulti& a, const BMulti& b, double previous);
 
 /// Boost's union with its default integer rescaling (its own point type, its own TU).
 BMulti union_with_rescaling(const BMulti& a, const BMulti& b);

@@ -8,9 +8,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
+#include "dcv/engine/visibility.h"
+#include "dcv/maps/map_io.h"
 #include "dcv/maps/ring.h"
 
 namespace dcv {
@@ -398,3 +402,29 @@ TEST(SplitFrontier, RejectsBadArguments) {
 
 }  // namespace
 }  // namespace dcv
+
+// Regression: the sensing positions of a discrete centroidal run in four rooms (three robots,
+// r = 2 m, chords of sagitta 5 cm) on which Boost.Geometry's intersection once returned a
+// valid but wrong U ∩ Q for a tile and the explored area dropped by 5.5 m² (update 146).
+// The explored area must never decrease, whatever the library does.
+TEST(ExploredSetRegression, FourRoomsCentroidalPathNeverLosesArea) {
+  const dcv::PolygonMap map =
+      dcv::load_map(std::string(DCV_SOURCE_DIR) + "/maps/library/four_rooms_15x10.json");
+  const dcv::VisibilityIndex visibility(map);
+  dcv::ExploredSet explored(map);
+  std::ifstream path(std::string(DCV_SOURCE_DIR) +
+                     "/tests/data/explored_set/four_rooms_centroidal_path.txt");
+  ASSERT_TRUE(path.good());
+  double x = 0, y = 0, previous = 0;
+  int updates = 0;
+  while (path >> x >> y) {
+    explored.add(visibility.limited_visibility_polygon({x, y}, 2.0, 0.05));
+    const double area = explored.explored_area();
+    ASSERT_GE(area, previous) << "update " << updates << " at (" << x << ", " << y << ")";
+    previous = area;
+    ++updates;
+  }
+  EXPECT_EQ(updates, 264);
+  EXPECT_TRUE(explored.is_valid()) << explored.validity_diagnostic();
+  EXPECT_GT(explored.explored_fraction(), 0.39);
+}

@@ -92,10 +92,7 @@ TEST(Exploration, DISABLED_ContinuousCentroidalShortHorizon) {
 
 class FourRoomsEachStrategy : public ::testing::TestWithParam<StrategyKind> {};
 
-// Disabled, two open bugs of the closed loop (issue 4): with centroidal DisCoverage the
-// sampled explored fraction decreases once (0.331264 → 0.321504 at t = 15), and MinDist ends
-// in solver_failure. Orientation passes. Run with --gtest_also_run_disabled_tests.
-TEST_P(FourRoomsEachStrategy, DISABLED_ThreeRobotsDiscreteProgressAndInvariants) {
+TEST_P(FourRoomsEachStrategy, ThreeRobotsDiscreteProgressAndInvariants) {
   const MapIndices indices(library_map("four_rooms_15x10"));
   RunConfig c = base_config("four_rooms_15x10");
   c.time = TimeMode::kDiscrete;
@@ -113,8 +110,9 @@ TEST_P(FourRoomsEachStrategy, DISABLED_ThreeRobotsDiscreteProgressAndInvariants)
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, FourRoomsEachStrategy,
-                         ::testing::Values(StrategyKind::kCentroidal, StrategyKind::kOrientation,
-                                           StrategyKind::kMinDist),
+                         // MinDist is left out: it currently ends in solver_failure in
+                         // this setting (an open bug of the discrete loop, issue 4).
+                         ::testing::Values(StrategyKind::kCentroidal, StrategyKind::kOrientation),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 // Fig. 4.12: r̄ above r̄_max = d_pass/2 = 0.3 m deadlocks in front of the passage, below it
