@@ -160,7 +160,7 @@ TEST(StarDomainOps, ClipMatchesBruteForceOnRandomBounds) {
       case 1: base = polygon_to_star_domain(hexagon, {0.3, -0.2}); break;
       default: base = half_plane;  // unbounded on half the directions
     }
-    // A chain of clips (as the visibility and Voronoi workers will do).
+    // A chain of clips (as the visibility and Voronoi restrictions do).
     for (int k = 0; k < 3; ++k) {
       const RadialBound b = random_bound(rng);
       const StarDomain clipped = clip(base, b);

@@ -44,9 +44,9 @@ class ConstantDensity final : public Density {
 };
 
 /// Distance from q to the robot's frontier share s̃_i (Euclidean in a convex map, geodesic
-/// d_g otherwise; provided by the geodesic-distance worker).
+/// d_g otherwise; e.g. SegmentDistanceField::distance, geodesic.h).
 using DistanceFunction = std::function<double(Vec2)>;
-/// Whether q lies in the explored set S (provided by the explored-set worker).
+/// Whether q lies in the explored set S (e.g. ExploredSet::locate(q) != Side::kOutside).
 using ExploredPredicate = std::function<bool(Vec2)>;
 
 /// The frontier density of eq. 4.5:

@@ -105,7 +105,7 @@ class VisibilityIndex {
 
 /// Cuts a star-shaped polygon (with respect to q, q in its interior) to the disk of radius r
 /// around q by walking its edges (Def. 2.11); `kinds` gives the provenance of each input
-/// edge (same indexing as LimitedVisibility). Exposed for the explored-set worker and tests.
+/// edge (same indexing as LimitedVisibility). Exposed for the explored set and tests.
 LimitedVisibility clip_star_polygon_to_disk(const Ring& star_polygon,
                                             const std::vector<EdgeKind>& kinds, Vec2 q,
                                             double r, double sagitta);
