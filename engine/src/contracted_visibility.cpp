@@ -20,12 +20,6 @@ constexpr double kPi = std::numbers::pi;
 /// Relative slack on dist(p, ∂Q) ≥ ε for positions rounded onto ∂Q_ε.
 constexpr double kRimSlack = 1e-12;
 
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a;
-  const double t = std::clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);
-  return distance(p, a + t * d);
-}
-
 double angle(Vec2 v) { return std::atan2(v.y, v.x); }
 
 /// The open half-plane of directions around `towards` (a capsule boundary through p).
@@ -111,7 +105,7 @@ Side ContractedVisibility::locate(Vec2 p) const { return impl_->segments.locate(
 
 double ContractedVisibility::boundary_distance(Vec2 p) const {
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& s : impl_->segments.segments()) best = std::min(best, segment_distance(p, s.a, s.b));
+  for (const auto& s : impl_->segments.segments()) best = std::min(best, point_segment_distance(p, s.a, s.b));
   return best;
 }
 
@@ -138,7 +132,7 @@ StarDomain ContractedVisibility::domain(Vec2 p, double rbar, double epsilon) con
   std::vector<std::size_t> disk_vertices;
   for (std::size_t i : near) {
     const auto& s = all[i];
-    const double dist = segment_distance(p, s.a, s.b);
+    const double dist = point_segment_distance(p, s.a, s.b);
     if (dist < epsilon - slack)
       throw ContractedVisibilityError(p, Side::kInside, dist, describe(p, Side::kInside, dist, epsilon));
     if (dist - epsilon >= rbar) continue;  // its capsule lies beyond the range

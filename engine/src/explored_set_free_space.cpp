@@ -21,15 +21,6 @@ struct ExactEdge {
   double xmin, xmax, ymin, ymax;  // exact: the endpoints are input doubles
 };
 
-/// Point-to-segment distance in double precision (a measure, not a decision).
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a;
-  const double len2 = dot(d, d);
-  double t = len2 > 0.0 ? dot(p - a, d) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return distance(p, a + t * d);
-}
-
 bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   return CGAL::do_intersect(Segment(to_point(a), to_point(b)), Segment(to_point(c), to_point(d)));
 }

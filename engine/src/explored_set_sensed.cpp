@@ -13,14 +13,6 @@
 namespace dcv::explored {
 namespace {
 
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a;
-  const double len2 = dot(d, d);
-  double t = len2 > 0.0 ? dot(p - a, d) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return distance(p, a + t * d);
-}
-
 /// Unit normal on the right of the wall's direction: into the obstacle.
 Vec2 wall_normal(const WallEdge& w) {
   const Vec2 d = w.b - w.a;

@@ -28,4 +28,14 @@ constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
 inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
 
+/// Euclidean distance from p to the closed segment [a, b] (a == b allowed), in double
+/// precision: a measure, never a topological decision.
+inline double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double len2 = dot(d, d);
+  double t = len2 > 0.0 ? dot(p - a, d) / len2 : 0.0;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  return distance(p, a + t * d);
+}
+
 }  // namespace dcv
