@@ -123,6 +123,18 @@ void apply_config_json(const nlohmann::json& j, RunConfig& c, const std::string&
     s.number("mapping_spacing", c.solver.mapping_spacing);
     s.reject_unknown();
   }
+  if (const auto* v = r.get("quadrature")) {
+    ObjectReader s(*v, where, "quadrature");
+    s.number("relative_tolerance", c.quadrature.relative_tolerance);
+    s.number("absolute_tolerance", c.quadrature.absolute_tolerance);
+    if (const auto* n = s.get("max_evaluations")) {
+      if (!n->is_number_integer()) {
+        throw InputError(where, "quadrature.max_evaluations", "must be an integer");
+      }
+      c.quadrature.max_evaluations = n->get<int>();
+    }
+    s.reject_unknown();
+  }
   if (const auto* v = r.get("separatrix")) {
     ObjectReader s(*v, where, "separatrix");
     s.number("gradient_threshold", c.separatrix.gradient_threshold);
@@ -178,6 +190,9 @@ nlohmann::ordered_json config_to_json(const RunConfig& c) {
                  {"absolute_tolerance", c.solver.absolute_tolerance},
                  {"max_step", c.solver.max_step},
                  {"mapping_spacing", c.solver.mapping_spacing}};
+  j["quadrature"] = {{"relative_tolerance", c.quadrature.relative_tolerance},
+                     {"absolute_tolerance", c.quadrature.absolute_tolerance},
+                     {"max_evaluations", c.quadrature.max_evaluations}};
   j["separatrix"] = {{"gradient_threshold", c.separatrix.gradient_threshold},
                      {"perturbation", c.separatrix.perturbation}};
   j["out"] = c.out;

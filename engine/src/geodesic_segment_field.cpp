@@ -9,6 +9,14 @@ namespace dcv {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kLeafSize = 4;
+
+/// Euclidean length without hypot's overflow guard (map coordinates are metres, far from
+/// overflow); this is the innermost operation of every density evaluation.
+double length(Vec2 a, Vec2 b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
 
 Vec2 nearest_on_segment(const Segment2& s, Vec2 q) {
   const Vec2 ab = s.b - s.a;
@@ -20,67 +28,152 @@ Vec2 nearest_on_segment(const Segment2& s, Vec2 q) {
   return s.a + t * ab;
 }
 
-/// A candidate end of the last path segment, cheapest first. `node` ≥ 0: via that reflex
-/// vertex; otherwise straight to `point` on segment `segment` (`nearest` marks the
-/// segment's nearest point, whose failure brings in the two endpoints).
-struct Candidate {
+/// Distance from q to the axis-aligned box [lo, hi]: a lower bound of the distance to
+/// anything inside it.
+double box_distance(const SegmentDistanceField::BoxNode& b, Vec2 q) {
+  const double dx = std::max({b.lo.x - q.x, 0.0, q.x - b.hi.x});
+  const double dy = std::max({b.lo.y - q.y, 0.0, q.y - b.hi.y});
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+/// An entry of the best-first search, cheapest first: a box of the hierarchy (`box` ≥ 0,
+/// `length` a lower bound), a reflex vertex (`node` ≥ 0, length D(v) + |x − v|), or a
+/// straight connection to `point` on segment `segment` (`nearest` marks the segment's
+/// nearest point, whose failure brings in the two endpoints).
+struct Entry {
   double length;
   Vec2 point;
   int segment;
   int node;
+  int box;
   bool nearest;
 };
 struct Later {
-  bool operator()(const Candidate& a, const Candidate& b) const { return a.length > b.length; }
+  bool operator()(const Entry& a, const Entry& b) const { return a.length > b.length; }
 };
 
-/// Shortest straight connection from x to the segments, among the candidates visible from
-/// x (and, if `bend_node` ≥ 0, tangent at that node), plus the node candidates already in
-/// `heap`. Returns the winning candidate, or one with length +∞.
-template <class Accept>
-Candidate cheapest_visible(std::vector<Candidate>& heap, const std::vector<Segment2>& segs,
-                           Vec2 x, Accept&& accept) {
-  std::make_heap(heap.begin(), heap.end(), Later{});
-  while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), Later{});
-    const Candidate c = heap.back();
-    heap.pop_back();
-    if (accept(c)) return c;
-    if (c.nearest) {
-      // The nearest point is hidden or unusable: the endpoints are the remaining straight
-      // candidates of this segment (an occlusion point is reached via a reflex vertex).
-      for (Vec2 e : {segs[c.segment].a, segs[c.segment].b}) {
-        if (e == c.point) continue;
-        heap.push_back({dcv::distance(x, e), e, c.segment, -1, false});
-        std::push_heap(heap.begin(), heap.end(), Later{});
-      }
-    }
+/// Builds the hierarchy over `order[first, first + count)` by median splits along the
+/// longer side of the box of segment midpoints; returns the node index.
+int build_boxes(const std::vector<Segment2>& segs, std::vector<int>& order, int first, int count,
+                std::vector<SegmentDistanceField::BoxNode>& boxes) {
+  SegmentDistanceField::BoxNode node;
+  node.lo = {kInf, kInf};
+  node.hi = {-kInf, -kInf};
+  Vec2 mid_lo{kInf, kInf}, mid_hi{-kInf, -kInf};
+  for (int k = first; k < first + count; ++k) {
+    const Segment2& s = segs[order[k]];
+    node.lo = {std::min({node.lo.x, s.a.x, s.b.x}), std::min({node.lo.y, s.a.y, s.b.y})};
+    node.hi = {std::max({node.hi.x, s.a.x, s.b.x}), std::max({node.hi.y, s.a.y, s.b.y})};
+    const Vec2 m = 0.5 * (s.a + s.b);
+    mid_lo = {std::min(mid_lo.x, m.x), std::min(mid_lo.y, m.y)};
+    mid_hi = {std::max(mid_hi.x, m.x), std::max(mid_hi.y, m.y)};
   }
-  return {kInf, {}, -1, -1, false};
+  node.first = first;
+  node.count = count;
+  const int index = static_cast<int>(boxes.size());
+  boxes.push_back(node);
+  if (count <= kLeafSize) return index;
+  const bool split_x = mid_hi.x - mid_lo.x >= mid_hi.y - mid_lo.y;
+  const auto key = [&](int s) {
+    const Vec2 m = segs[s].a + segs[s].b;
+    return split_x ? m.x : m.y;
+  };
+  const int half = count / 2;
+  // Ties broken by index so that the hierarchy (and every query result) is deterministic.
+  std::nth_element(order.begin() + first, order.begin() + first + half,
+                   order.begin() + first + count, [&](int a, int b) {
+                     const double ka = key(a), kb = key(b);
+                     return ka < kb || (ka == kb && a < b);
+                   });
+  const int left = build_boxes(segs, order, first, half, boxes);
+  const int right = build_boxes(segs, order, first + half, count - half, boxes);
+  boxes[index].left = left;
+  boxes[index].right = right;
+  return index;
 }
 
 }  // namespace
 
+/// Best-first search for the cheapest connection from x accepted by `accept`: straight to a
+/// segment point, or (with_nodes) via a reflex vertex with its precomputed D(v). Entries come
+/// off the heap in order of length; a box's length bounds everything inside it from below,
+/// so the first accepted candidate is the cheapest accepted one — the same answer as
+/// scanning every segment.
+template <class Accept>
+SegmentDistance SegmentDistanceField::nearest_accepted(Vec2 x, bool with_nodes,
+                                                       Accept&& accept) const {
+  const GeodesicMap::Impl& m = map_->impl();
+  std::vector<Entry> heap;
+  heap.reserve(64 + (with_nodes ? m.n : 0));
+  if (!boxes_.empty()) heap.push_back({box_distance(boxes_[0], x), {}, -1, -1, 0, false});
+  if (with_nodes) {
+    for (int v = 0; v < m.n; ++v) {
+      if (node_distance_[v] < kInf) {
+        heap.push_back({node_distance_[v] + length(x, m.nodes[v]), m.nodes[v], -1, v, -1, false});
+      }
+    }
+  }
+  std::make_heap(heap.begin(), heap.end(), Later{});
+  const auto push = [&heap](const Entry& e) {
+    heap.push_back(e);
+    std::push_heap(heap.begin(), heap.end(), Later{});
+  };
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), Later{});
+    const Entry e = heap.back();
+    heap.pop_back();
+    if (e.box >= 0) {
+      const BoxNode& b = boxes_[e.box];
+      if (b.left < 0) {
+        for (int k = b.first; k < b.first + b.count; ++k) {
+          const int s = order_[k];
+          const Vec2 y = nearest_on_segment(segments_[s], x);
+          push({length(x, y), y, s, -1, -1, true});
+        }
+      } else {
+        push({box_distance(boxes_[b.left], x), {}, -1, -1, b.left, false});
+        push({box_distance(boxes_[b.right], x), {}, -1, -1, b.right, false});
+      }
+      continue;
+    }
+    if (accept(e.point, e.node)) {
+      if (e.node >= 0) {
+        return {e.length, node_target_[e.node], e.point, node_segment_[e.node]};
+      }
+      return {e.length, e.point, e.point, e.segment};
+    }
+    if (e.nearest) {
+      // The nearest point is hidden or unusable: the endpoints are the remaining straight
+      // candidates of this segment (an occlusion point is reached via a reflex vertex).
+      for (Vec2 end : {segments_[e.segment].a, segments_[e.segment].b}) {
+        if (end == e.point) continue;
+        push({length(x, end), end, e.segment, -1, -1, false});
+      }
+    }
+  }
+  return {kInf, {}, {}, -1};
+}
+
 SegmentDistanceField::SegmentDistanceField(const GeodesicMap& map, std::vector<Segment2> segments)
     : map_(&map), segments_(std::move(segments)) {
   const GeodesicMap::Impl& m = map.impl();
+  order_.resize(segments_.size());
+  for (std::size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<int>(k);
+  if (!segments_.empty()) {
+    boxes_.reserve(2 * segments_.size() / kLeafSize + 2);
+    build_boxes(segments_, order_, 0, static_cast<int>(segments_.size()), boxes_);
+  }
   // Straight part: for every reflex vertex w, the shortest visible straight connection to a
   // segment that leaves w tangentially (a path that bends at w does so).
   std::vector<double> init(m.n, kInf);
   std::vector<Vec2> init_target(m.n);
   std::vector<int> init_segment(m.n, -1);
-  std::vector<Candidate> heap;
   for (int w = 0; w < m.n; ++w) {
     const Vec2 x = m.nodes[w];
-    heap.clear();
-    for (int s = 0; s < static_cast<int>(segments_.size()); ++s) {
-      const Vec2 y = nearest_on_segment(segments_[s], x);
-      heap.push_back({dcv::distance(x, y), y, s, -1, true});
-    }
-    const Candidate c = cheapest_visible(heap, segments_, x, [&](const Candidate& c) {
-      return m.tangent(w, c.point) && m.vis.visible(x, c.point);
+    const SegmentDistance c = nearest_accepted(x, false, [&](Vec2 point, int) {
+      return m.tangent(w, point) && m.vis.visible(x, point);
     });
-    init[w] = c.length, init_target[w] = c.point, init_segment[w] = c.segment;
+    init[w] = c.distance, init_target[w] = c.nearest, init_segment[w] = c.segment;
   }
   // Multi-source step over the reflex graph (its all-pairs table): D(v) = min_w d(v,w)+init(w).
   node_distance_.assign(m.n, kInf);
@@ -96,26 +189,59 @@ SegmentDistanceField::SegmentDistanceField(const GeodesicMap& map, std::vector<S
   }
 }
 
-SegmentDistance SegmentDistanceField::query(Vec2 q) const {
-  const GeodesicMap::Impl& m = map_->impl();
-  std::vector<Candidate> heap;
-  heap.reserve(segments_.size() + m.n + 8);
-  for (int s = 0; s < static_cast<int>(segments_.size()); ++s) {
-    const Vec2 y = nearest_on_segment(segments_[s], q);
-    heap.push_back({dcv::distance(q, y), y, s, -1, true});
-  }
-  for (int v = 0; v < m.n; ++v) {
-    if (node_distance_[v] < kInf) {
-      heap.push_back({node_distance_[v] + dcv::distance(q, m.nodes[v]), m.nodes[v], -1, v, false});
+/// The Euclidean-nearest point of the segments to x (depth-first branch and bound over
+/// the hierarchy, nearer child first); segment −1 if there are no segments.
+SegmentDistanceField::Straight SegmentDistanceField::nearest_straight(Vec2 x) const {
+  Straight best{kInf, {}, -1};
+  if (boxes_.empty()) return best;
+  struct Pending {
+    int box;
+    double bound;
+  };
+  Pending stack[64];  // depth of a median-split hierarchy: log2(|segments| / kLeafSize) + 1
+  int top = 0;
+  stack[top++] = {0, box_distance(boxes_[0], x)};
+  while (top > 0) {
+    const Pending p = stack[--top];
+    if (p.bound >= best.length) continue;
+    const BoxNode& b = boxes_[p.box];
+    if (b.left < 0) {
+      for (int k = b.first; k < b.first + b.count; ++k) {
+        const int s = order_[k];
+        const Vec2 y = nearest_on_segment(segments_[s], x);
+        const double l = length(x, y);
+        if (l < best.length || (l == best.length && s < best.segment)) best = {l, y, s};
+      }
+      continue;
+    }
+    const Pending l{b.left, box_distance(boxes_[b.left], x)};
+    const Pending r{b.right, box_distance(boxes_[b.right], x)};
+    // Push the farther child first so that the nearer one is visited next.
+    if (l.bound <= r.bound) {
+      if (r.bound < best.length) stack[top++] = r;
+      stack[top++] = l;
+    } else {
+      if (l.bound < best.length) stack[top++] = l;
+      stack[top++] = r;
     }
   }
-  const Candidate c = cheapest_visible(heap, segments_, q, [&](const Candidate& c) {
-    if (c.node >= 0) return m.tangent(c.node, q) && m.vis.visible(q, c.point);
-    return m.vis.visible(q, c.point);
+  return best;
+}
+
+SegmentDistance SegmentDistanceField::query(Vec2 q) const {
+  const GeodesicMap::Impl& m = map_->impl();
+  // Fast path: every candidate (straight or via a reflex vertex v, D(v) + |q − v| ≥ the
+  // Euclidean distance to the segments) is at least as long as the Euclidean-nearest
+  // segment point, so when that point is visible it is the answer.
+  const Straight nearest = nearest_straight(q);
+  if (nearest.segment < 0) return {kInf, {}, {}, -1};
+  if (m.vis.visible(q, nearest.point)) {
+    return {nearest.length, nearest.point, nearest.point, nearest.segment};
+  }
+  return nearest_accepted(q, true, [&](Vec2 point, int node) {
+    if (node >= 0) return m.tangent(node, q) && m.vis.visible(q, point);
+    return m.vis.visible(q, point);
   });
-  if (c.length == kInf) return {kInf, {}, {}, -1};
-  if (c.node >= 0) return {c.length, node_target_[c.node], c.point, node_segment_[c.node]};
-  return {c.length, c.point, c.point, c.segment};
 }
 
 }  // namespace dcv

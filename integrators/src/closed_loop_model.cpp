@@ -24,6 +24,9 @@ StrategyParameters strategy_parameters(const RunConfig& c) {
   StrategyParameters p;
   p.integration_range = c.integration_range;
   p.epsilon = c.epsilon;
+  p.quadrature.relative = c.quadrature.relative_tolerance;
+  p.quadrature.absolute = c.quadrature.absolute_tolerance;
+  p.quadrature.max_evaluations = c.quadrature.max_evaluations;
   p.sigma = c.sigma;
   p.theta = c.theta;
   p.density = c.density == DensityKind::kGaussian ? FrontierDensityKind::kGaussian
@@ -125,7 +128,7 @@ void ClosedLoopModel::event_values(double /*t*/, std::span<const double> x,
     return;
   }
   for (std::size_t i = 0; i < cmds.size(); ++i) {
-    g[i] = snapshot_->share(i).empty() ? 1.0 : cmds[i].gradient_norm - threshold_;
+    g[i] = snapshot_->share(i).empty() ? 1.0 : equilibrium_measure(cmds[i]) - threshold_;
   }
 }
 

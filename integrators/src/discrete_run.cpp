@@ -43,7 +43,7 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
         // A robot with frontier left whose gradient vanished sits on a separatrix
         // (Cor. 4.2/4.4): the seeded perturbation replaces its step.
         if (!loop.snapshot().share(i).empty() &&
-            c.gradient_norm < config.separatrix.gradient_threshold &&
+            equilibrium_measure(c) < config.separatrix.gradient_threshold &&
             config.strategy != StrategyKind::kOrientation) {
           next[i] = loop.perturb(t, i, p[i]);
         } else {

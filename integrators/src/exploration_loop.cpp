@@ -68,14 +68,19 @@ void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
     const WorldView view(*snapshot_, positions, headings_);
     for (std::size_t i = 0; i < n; ++i) headings_[i] = strategy_->command(view, i).heading;
   }
-  // Stall watch: progress (area or motion) moves the checkpoint.
-  bool progress = check_positions_.empty() || fraction_ > check_fraction_ + 1e-9;
+  // Stall watch: progress (area or motion) moves the checkpoint. New area counts when it is
+  // at least what a sensor of range r sweeps along one mapping spacing (2·r·spacing): a
+  // robot chattering around an equilibrium keeps adding slivers of ~1e-6 m² (the chords of
+  // its sensed disks shift), which are no progress.
+  const double area = explored_.explored_area();
+  const double progress_area = 2.0 * config_.sensing_range * config_.solver.mapping_spacing;
+  bool progress = check_positions_.empty() || area >= check_area_ + progress_area;
   for (std::size_t i = 0; i < n && !progress; ++i) {
     progress = distance(positions[i], check_positions_[i]) > stall_radius();
   }
   if (progress) {
     check_t_ = t;
-    check_fraction_ = fraction_;
+    check_area_ = area;
     check_positions_ = positions;
     check_perturbations_ = 0;
   }

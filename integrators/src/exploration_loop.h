@@ -70,7 +70,7 @@ class ExplorationLoop {
   std::mt19937_64 rng_;
   // Stall watch: the last progress checkpoint.
   double check_t_ = 0.0;
-  double check_fraction_ = 0.0;
+  double check_area_ = 0.0;  ///< explored area (m²) at the checkpoint
   std::vector<Vec2> check_positions_;
   int check_perturbations_ = 0;
 };

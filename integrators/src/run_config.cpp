@@ -124,6 +124,10 @@ void validate(const RunConfig& c, const std::string& where) {
   require_positive(c.solver.absolute_tolerance, where, "solver.absolute_tolerance");
   require_positive(c.solver.max_step, where, "solver.max_step");
   require_positive(c.solver.mapping_spacing, where, "solver.mapping_spacing");
+  require_positive(c.quadrature.relative_tolerance, where, "quadrature.relative_tolerance");
+  require_positive(c.quadrature.absolute_tolerance, where, "quadrature.absolute_tolerance");
+  require(c.quadrature.max_evaluations >= 1000, where, "quadrature.max_evaluations",
+          "must be an integer >= 1000");
   require_positive(c.separatrix.gradient_threshold, where, "separatrix.gradient_threshold");
   require(std::isfinite(c.separatrix.perturbation) && c.separatrix.perturbation >= 0.0, where,
           "separatrix.perturbation", "must be a finite number >= 0");

@@ -64,10 +64,7 @@ TEST(Exploration, SingleRobotExploresConvexRoomDiscrete) {
   EXPECT_EQ(r.trace.solver.steps, static_cast<long>(r.trace.final_time));
 }
 
-// Disabled: correct (it passes) but ~3 min, because one right-hand-side evaluation costs
-// ~0.2 s (frontier distance queries without a spatial index). Run it with
-// --gtest_also_run_disabled_tests; it comes back when the continuous loop is fast.
-TEST(Exploration, DISABLED_ContinuousCentroidalShortHorizon) {
+TEST(Exploration, ContinuousCentroidalShortHorizon) {
   const MapIndices indices(library_map("convex_15x10"));
   RunConfig c = base_config("convex_15x10");
   c.start = {{2.0, 2.0}, {13.0, 2.0}};
@@ -110,9 +107,8 @@ TEST_P(FourRoomsEachStrategy, ThreeRobotsDiscreteProgressAndInvariants) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, FourRoomsEachStrategy,
-                         // MinDist is left out: it currently ends in solver_failure in
-                         // this setting (an open bug of the discrete loop, issue 4).
-                         ::testing::Values(StrategyKind::kCentroidal, StrategyKind::kOrientation),
+                         ::testing::Values(StrategyKind::kCentroidal, StrategyKind::kOrientation,
+                                           StrategyKind::kMinDist),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 // Fig. 4.12: r̄ above r̄_max = d_pass/2 = 0.3 m deadlocks in front of the passage, below it

@@ -81,7 +81,9 @@ struct SegmentDistance {
 /// reflex graph, D(v) = d_g(v, s) along paths that bend at v; a query is then
 ///   d_g(q, s) = min( min_σ |q − x_σ| over x_σ ∈ {nearest point of σ, endpoints of σ} visible
 ///                    from q,  min_v D(v) + |q − v| over reflex v visible from q ),
-/// evaluated nearest candidate first so that usually one visibility test decides. Exact in
+/// evaluated nearest candidate first so that usually one visibility test decides; the
+/// segments are reached through a bounding-box hierarchy in order of their boxes' distance,
+/// so a query touches O(log |s|) segments when the nearest one is visible. Exact in
 /// structure; the nearest interior point of a segment is a rounded construction, so the
 /// returned distance has an absolute error of a few ulp of the coordinates.
 /// Keeps a pointer to `map`, which must outlive the field. Immutable and thread-safe.
@@ -95,9 +97,28 @@ class SegmentDistanceField {
 
   const std::vector<Segment2>& segments() const { return segments_; }
 
+  /// Node of the static bounding-box hierarchy over the segments that lets a query visit
+  /// the segments nearest first instead of scanning them all (leaf: `left` < 0, segments
+  /// order_[first, first + count)).
+  struct BoxNode {
+    Vec2 lo, hi;
+    int first = 0, count = 0, left = -1, right = -1;
+  };
+
  private:
+  struct Straight {
+    double length;
+    Vec2 point;
+    int segment;
+  };
+  Straight nearest_straight(Vec2 x) const;
+  template <class Accept>
+  SegmentDistance nearest_accepted(Vec2 x, bool with_nodes, Accept&& accept) const;
+
   const GeodesicMap* map_;
   std::vector<Segment2> segments_;
+  std::vector<BoxNode> boxes_;         ///< boxes_[0] is the root (empty if no segments)
+  std::vector<int> order_;             ///< segment indices in leaf order
   std::vector<double> node_distance_;  ///< D(v) per reflex vertex
   std::vector<Vec2> node_target_;      ///< nearest segment point reached from v
   std::vector<int> node_segment_;      ///< its segment index

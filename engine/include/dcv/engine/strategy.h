@@ -56,6 +56,16 @@ struct Command {
   double mass = 0.0;
 };
 
+/// How far a command is from an equilibrium ∂H_i/∂p_i = 0, as the separatrix event
+/// (Cor. 4.2/4.4) measures it: with a mass A_φ ≠ 0 (centroidal, fallback, coverage) the
+/// distance to the weighted centroid ‖m_φ − p‖ = ‖∂H/∂p‖/(2|A_φ|) in metres — scale-free,
+/// whereas ‖∂H/∂p‖ itself shrinks with the density (exp(−d_g²/2σ²) of (4.5) is ~1e-7 at
+/// d_g = 11 m, σ = 2 m) and falls below any fixed threshold far from the frontier although
+/// the centroid is well off p; otherwise (MinDist, orientation) ‖gradient‖ as reported.
+inline double equilibrium_measure(const Command& c) {
+  return c.mass != 0.0 ? norm(c.step) : c.gradient_norm;
+}
+
 /// The density of the centroidal DisCoverage objective.
 enum class FrontierDensityKind {
   kGaussian,          ///< (4.5): exp(−d_g²/2σ²) in S, 1 outside

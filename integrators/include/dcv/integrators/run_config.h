@@ -38,15 +38,30 @@ enum class DensityKind {
 
 enum class HeadingSearch { kLocal, kGlobal };  ///< Remark 4.17 / Fig. 4.24, or global max
 
+/// CVODE's tolerances on the positions (m) and headings (rad). The defaults bound the local
+/// error per step by 1e-4 relative + 10 µm, far below the other approximations of a run
+/// (the explored set frozen between mapping updates, sensing every `mapping_spacing`); the
+/// solver restarts after every mapping update, so tighter values mostly buy tiny first-order
+/// steps (docs/time-integration.md).
 struct SolverConfig {
-  double relative_tolerance = 1e-6;
-  double absolute_tolerance = 1e-8;
+  double relative_tolerance = 1e-4;
+  double absolute_tolerance = 1e-5;
   double max_step = 0.5;             ///< s; bounds the path between mapping updates
   double mapping_spacing = 0.05;     ///< m; sensing samples along a step's path
 };
 
+/// Tolerance of the adaptive cubature of A_φ, m_φ, H over the integration domain (3.14),
+/// (4.22): the main cost lever of one right-hand-side evaluation (docs/integration.md).
+struct QuadratureConfig {
+  double relative_tolerance = 1e-4;
+  double absolute_tolerance = 1e-12;
+  int max_evaluations = 200000;      ///< per integral; beyond it the estimate is returned
+};
+
 struct SeparatrixConfig {
-  double gradient_threshold = 1e-6;  ///< ‖∂H_i/∂p_i‖ below this with frontier left → event
+  /// equilibrium_measure (strategy.h: ‖m_φ − p_i‖ in m for the centroidal strategies, else
+  /// ‖∂H_i/∂p_i‖) below this with frontier left → event
+  double gradient_threshold = 1e-6;
   double perturbation = 0.05;        ///< m; magnitude of the seeded random displacement
 };
 
@@ -76,6 +91,7 @@ struct RunConfig {
   double target_fraction = 1.0 - 1e-6;  ///< explored when |S|/|Q| ≥ this
   double sample_spacing = 1.0;          ///< s between trace samples
   SolverConfig solver;
+  QuadratureConfig quadrature;
   SeparatrixConfig separatrix;
 
   std::string out;                      ///< trace file (empty: none)
