@@ -173,7 +173,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--theta", f->theta, "θ of the performance function (4.41) [rad]");
   cmd->add_option("--speed", f->speed, "Speed v [m/s or m per iteration]");
   cmd->add_option("--gain", f->gain, "Gain k of u = -k dH/dp");
-  cmd->add_option("--dynamics", f->dynamics, "normalised|single-integrator");
+  cmd->add_option("--dynamics", f->dynamics,
+                  "normalised|single-integrator|unicycle|double-integrator");
   cmd->add_option("--time", f->time, "continuous|discrete");
   cmd->add_option("--t-max", f->t_max, "End time [s or iterations]");
   cmd->add_option("--out", f->out, "Trace file (JSON)");

@@ -135,6 +135,18 @@ void apply_config_json(const nlohmann::json& j, RunConfig& c, const std::string&
     }
     s.reject_unknown();
   }
+  if (const auto* v = r.get("unicycle")) {
+    ObjectReader s(*v, where, "unicycle");
+    s.number("turn_rate_gain", c.unicycle.turn_rate_gain);
+    s.number("max_turn_rate", c.unicycle.max_turn_rate);
+    s.reject_unknown();
+  }
+  if (const auto* v = r.get("double_integrator")) {
+    ObjectReader s(*v, where, "double_integrator");
+    s.number("velocity_gain", c.double_integrator.velocity_gain);
+    s.number("max_acceleration", c.double_integrator.max_acceleration);
+    s.reject_unknown();
+  }
   if (const auto* v = r.get("separatrix")) {
     ObjectReader s(*v, where, "separatrix");
     s.number("gradient_threshold", c.separatrix.gradient_threshold);
@@ -195,6 +207,10 @@ nlohmann::ordered_json config_to_json(const RunConfig& c) {
                      {"max_evaluations", c.quadrature.max_evaluations}};
   j["separatrix"] = {{"gradient_threshold", c.separatrix.gradient_threshold},
                      {"perturbation", c.separatrix.perturbation}};
+  j["unicycle"] = {{"turn_rate_gain", c.unicycle.turn_rate_gain},
+                   {"max_turn_rate", c.unicycle.max_turn_rate}};
+  j["double_integrator"] = {{"velocity_gain", c.double_integrator.velocity_gain},
+                            {"max_acceleration", c.double_integrator.max_acceleration}};
   j["out"] = c.out;
   j["svg"] = c.svg;
   return j;

@@ -3,6 +3,7 @@ add_library(dcv_integrators
   src/run_config.cpp
   src/trace.cpp
   src/closed_loop_model.cpp
+  src/robot_dynamics.cpp
   src/random_starts.cpp
   src/exploration_loop.cpp
   src/discrete_run.cpp

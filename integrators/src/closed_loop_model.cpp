@@ -41,7 +41,8 @@ double ControlSettings::speed_bound() const {
 }
 
 ControlSettings control_settings(const RunConfig& c) {
-  return ControlSettings{c.dynamics, c.speed, c.gain, c.max_speed};
+  return ControlSettings{c.dynamics,  c.speed,     c.gain, c.max_speed, c.unicycle,
+                         c.double_integrator, c.epsilon};
 }
 
 Vec2 control_velocity(const Command& command, const ControlSettings& control) {
@@ -53,7 +54,58 @@ Vec2 control_velocity(const Command& command, const ControlSettings& control) {
     case DynamicsKind::kDoubleIntegrator: break;
   }
   throw std::invalid_argument(std::string("dynamics ") + to_string(control.dynamics) +
-                              " not implemented yet");
+                              " has state of its own: only the continuous closed loop "
+                              "integrates it");
+}
+
+std::size_t state_stride(DynamicsKind dynamics) {
+  switch (dynamics) {
+    case DynamicsKind::kUnicycle: return 3;
+    case DynamicsKind::kDoubleIntegrator: return 4;
+    case DynamicsKind::kNormalised:
+    case DynamicsKind::kSingleIntegrator: break;
+  }
+  return 2;
+}
+
+std::vector<double> initial_state(DynamicsKind dynamics, const std::vector<Vec2>& positions,
+                                  const std::vector<double>& headings) {
+  const std::size_t stride = state_stride(dynamics);
+  std::vector<double> x(stride * positions.size(), 0.0);
+  set_state_positions(dynamics, positions, x);
+  if (dynamics == DynamicsKind::kUnicycle) {
+    if (headings.size() != positions.size()) {
+      throw std::invalid_argument("initial_state: one heading per robot expected");
+    }
+    for (std::size_t i = 0; i < positions.size(); ++i) x[stride * i + 2] = headings[i];
+  }
+  return x;
+}
+
+std::vector<Vec2> state_positions(DynamicsKind dynamics, std::span<const double> x) {
+  const std::size_t stride = state_stride(dynamics);
+  std::vector<Vec2> p(x.size() / stride);
+  for (std::size_t i = 0; i < p.size(); ++i) p[i] = Vec2{x[stride * i], x[stride * i + 1]};
+  return p;
+}
+
+void set_state_positions(DynamicsKind dynamics, const std::vector<Vec2>& positions,
+                         std::vector<double>& x) {
+  const std::size_t stride = state_stride(dynamics);
+  if (x.size() != stride * positions.size()) {
+    throw std::invalid_argument("set_state_positions: state size does not match");
+  }
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    x[stride * i] = positions[i].x;
+    x[stride * i + 1] = positions[i].y;
+  }
+}
+
+std::vector<double> state_headings(DynamicsKind dynamics, std::span<const double> x) {
+  if (dynamics != DynamicsKind::kUnicycle) return {};
+  std::vector<double> h(x.size() / 3);
+  for (std::size_t i = 0; i < h.size(); ++i) h[i] = wrap_angle(x[3 * i + 2]);
+  return h;
 }
 
 std::vector<double> pack_positions(const std::vector<Vec2>& positions) {
@@ -85,10 +137,15 @@ ClosedLoopModel::ClosedLoopModel(const WorldSnapshot& snapshot, const Strategy& 
   }
 }
 
-int ClosedLoopModel::dimension() const { return static_cast<int>(2 * snapshot_->robot_count()); }
+int ClosedLoopModel::dimension() const {
+  return static_cast<int>(state_stride(control_.dynamics) * snapshot_->robot_count());
+}
 
 std::vector<Command> ClosedLoopModel::commands(std::span<const double> x) const {
-  const WorldView view(*snapshot_, unpack_positions(x), headings_);
+  const WorldView view(*snapshot_, state_positions(control_.dynamics, x),
+                       control_.dynamics == DynamicsKind::kUnicycle
+                           ? state_headings(control_.dynamics, x)
+                           : headings_);
   std::vector<Command> out;
   out.reserve(view.robot_count());
   for (std::size_t i = 0; i < view.robot_count(); ++i) out.push_back(strategy_->command(view, i));
@@ -103,10 +160,43 @@ void ClosedLoopModel::rhs(double /*t*/, std::span<const double> x, std::span<dou
     // A trial state outside Q (or Q_ε): CVODE retries with a smaller step.
     throw RecoverableRhsError(e.what());
   }
+  if (control_.dynamics == DynamicsKind::kUnicycle ||
+      control_.dynamics == DynamicsKind::kDoubleIntegrator) {
+    state_rhs(x, cmds, dxdt);
+    return;
+  }
   for (std::size_t i = 0; i < cmds.size(); ++i) {
     const Vec2 v = control_velocity(cmds[i], control_);
     dxdt[2 * i] = v.x;
     dxdt[2 * i + 1] = v.y;
+  }
+}
+
+void ClosedLoopModel::state_rhs(std::span<const double> x, const std::vector<Command>& cmds,
+                                std::span<double> dxdt) const {
+  const PolygonMap& map = snapshot_->indices().map();
+  const std::size_t stride = state_stride(control_.dynamics);
+  for (std::size_t i = 0; i < cmds.size(); ++i) {
+    const std::size_t k = stride * i;
+    const Vec2 p{x[k], x[k + 1]};
+    const Vec2 w = normalised_velocity(cmds[i], control_.speed);
+    const WallClearance wall = wall_clearance(map, p, control_.epsilon);
+    if (control_.dynamics == DynamicsKind::kUnicycle) {
+      // (4.38): ṗ = v(cos δ, sin δ), δ̇ = ω.
+      const double delta = x[k + 2];
+      const UnicycleInput u = unicycle_input(w, delta, wall, control_.unicycle);
+      dxdt[k] = u.v * std::cos(delta);
+      dxdt[k + 1] = u.v * std::sin(delta);
+      dxdt[k + 2] = u.omega;
+    } else {
+      // Section 4.2.6: ṗ = velocity, p̈ = u.
+      const Vec2 velocity{x[k + 2], x[k + 3]};
+      const Vec2 a = double_integrator_acceleration(w, velocity, wall, control_.double_integrator);
+      dxdt[k] = velocity.x;
+      dxdt[k + 1] = velocity.y;
+      dxdt[k + 2] = a.x;
+      dxdt[k + 3] = a.y;
+    }
   }
 }
 

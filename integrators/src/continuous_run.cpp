@@ -37,7 +37,10 @@ class SegmentedSystem final : public OdeSystem {
 ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indices,
                                  const std::vector<Vec2>& starts) {
   detail::ExplorationLoop loop(config, indices);
-  std::vector<double> x = pack_positions(starts);
+  const DynamicsKind dynamics = config.dynamics;
+  // State layout: state_stride(dynamics) numbers per robot (exploration.h).
+  std::vector<double> x =
+      initial_state(dynamics, starts, std::vector<double>(starts.size(), 0.0));
   double t = 0.0;
   long next_sample = 1;
   SolverStatistics stats;
@@ -49,16 +52,19 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
   };
   const auto finish = [&](RunStatus status, std::string message) {
     record_statistics(stats);
-    const std::vector<Vec2> p = unpack_positions(x);
-    if (loop.trace().samples.empty() || loop.trace().samples.back().t < t) loop.sample(t, p);
+    const std::vector<Vec2> p = state_positions(dynamics, x);
+    if (loop.trace().samples.empty() || loop.trace().samples.back().t < t) {
+      loop.sample(t, p, state_headings(dynamics, x));
+    }
     return loop.finish(t, status, std::move(message), p);
   };
   try {
     loop.sense(starts);
     loop.rebuild(t, starts);
-    loop.sample(t, starts);
+    // The unicycle starts at the loop's initial heading (δ* for orientation, else 0).
+    x = initial_state(dynamics, starts, loop.headings());
+    loop.sample(t, starts, state_headings(dynamics, x));
     const ControlSettings control = loop.control();
-    control_velocity(Command{}, control);  // rejects dynamics without an implementation
     auto model = std::make_unique<ClosedLoopModel>(loop.snapshot(), loop.strategy(), control,
                                                    loop.headings(),
                                                    config.separatrix.gradient_threshold);
@@ -88,7 +94,8 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       // Samples inside the step, interpolated with the snapshot the step was taken with.
       while (static_cast<double>(next_sample) * config.sample_spacing <= t1) {
         const double ts = static_cast<double>(next_sample) * config.sample_spacing;
-        loop.sample(ts, unpack_positions(integrator.interpolate(ts)));
+        const std::vector<double> xs = integrator.interpolate(ts);
+        loop.sample(ts, state_positions(dynamics, xs), state_headings(dynamics, xs));
         ++next_sample;
       }
       // Mapping update along the path: ‖ṗ_i‖ ≤ speed_bound, so sub-steps of
@@ -97,19 +104,21 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       const int pieces =
           std::max(1, static_cast<int>(std::ceil(path / config.solver.mapping_spacing)));
       for (int k = 1; k < pieces; ++k) {
-        loop.sense(unpack_positions(integrator.interpolate(t0 + (t1 - t0) * k / pieces)));
+        const double tk = t0 + (t1 - t0) * k / pieces;
+        loop.sense(state_positions(dynamics, integrator.interpolate(tk)));
       }
       x = integrator.state();
-      std::vector<Vec2> p = unpack_positions(x);
+      std::vector<Vec2> p = state_positions(dynamics, x);
       loop.sense(p);
       if (r.status == StepStatus::kEvent) {
         for (const int i : r.fired_events) {
           p[static_cast<std::size_t>(i)] = loop.perturb(t1, static_cast<std::size_t>(i),
                                                         p[static_cast<std::size_t>(i)]);
         }
-        x = pack_positions(p);
+        set_state_positions(dynamics, p, x);
       }
       t = t1;
+      if (dynamics == DynamicsKind::kUnicycle) loop.set_headings(state_headings(dynamics, x));
       loop.rebuild(t, p);
       model = std::make_unique<ClosedLoopModel>(loop.snapshot(), loop.strategy(), control,
                                                 loop.headings(),

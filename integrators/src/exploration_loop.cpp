@@ -64,7 +64,9 @@ void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
   }
   // The orientation strategy follows its local maximum from the current heading
   // (Remark 4.17): the heading is part of the loop's state, updated at mapping updates.
-  if (config_.strategy == StrategyKind::kOrientation) {
+  // With the unicycle the heading is the robot's δ_i, integrated with the positions.
+  if (config_.strategy == StrategyKind::kOrientation &&
+      config_.dynamics != DynamicsKind::kUnicycle) {
     const WorldView view(*snapshot_, positions, headings_);
     for (std::size_t i = 0; i < n; ++i) headings_[i] = strategy_->command(view, i).heading;
   }
@@ -101,8 +103,10 @@ bool ExplorationLoop::stalled(double t) const {
   return t - check_t_ >= stall_window() || check_perturbations_ >= kStallPerturbations;
 }
 
-void ExplorationLoop::sample(double t, const std::vector<Vec2>& positions) {
-  const WorldView view(*snapshot_, positions, headings_);
+void ExplorationLoop::sample(double t, const std::vector<Vec2>& positions,
+                             const std::vector<double>& unicycle_headings) {
+  const bool physical = !unicycle_headings.empty();
+  const WorldView view(*snapshot_, positions, physical ? unicycle_headings : headings_);
   TraceSample s;
   s.t = t;
   s.explored_fraction = fraction_;
@@ -111,7 +115,7 @@ void ExplorationLoop::sample(double t, const std::vector<Vec2>& positions) {
     const Command c = strategy_->command(view, i);
     RobotSample r;
     r.position = positions[i];
-    r.heading = c.heading;
+    r.heading = physical ? unicycle_headings[i] : c.heading;
     r.mode = c.mode;
     r.target = c.target;
     r.gradient_norm = c.gradient_norm;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "dcv/integrators/exploration.h"
@@ -29,8 +30,12 @@ class ExplorationLoop {
   /// New snapshot at `positions` (time t): records fallback/resume switches (a share
   /// becoming empty / non-empty), milestones, updates the stall watch and the headings.
   void rebuild(double t, const std::vector<Vec2>& positions);
-  /// A trace sample at time t with the current snapshot.
-  void sample(double t, const std::vector<Vec2>& positions);
+  /// A trace sample at time t with the current snapshot. `unicycle_headings` (the δ_i of the
+  /// unicycle's state, else empty) replace the loop's headings in the view and in the sample.
+  void sample(double t, const std::vector<Vec2>& positions,
+              const std::vector<double>& unicycle_headings = {});
+  /// The unicycle's δ_i become the loop's headings (before rebuild; rebuild then keeps them).
+  void set_headings(std::vector<double> headings) { headings_ = std::move(headings); }
 
   bool explored() const { return fraction_ >= config_.target_fraction; }
   /// Stall criterion (docs/time-integration.md): frontier left, and since the last

@@ -100,10 +100,16 @@ void validate(const RunConfig& c, const std::string& where) {
     require(std::isfinite(c.start[i].x) && std::isfinite(c.start[i].y), where,
             ("start[" + std::to_string(i) + "]").c_str(), "coordinates must be finite");
   }
-  require(c.dynamics == DynamicsKind::kNormalised || c.dynamics == DynamicsKind::kSingleIntegrator,
+  require(c.time == TimeMode::kContinuous || c.dynamics == DynamicsKind::kNormalised ||
+              c.dynamics == DynamicsKind::kSingleIntegrator,
           where, "dynamics",
-          std::string("dynamics ") + to_string(c.dynamics) +
-              " not implemented yet (use normalised or single-integrator)");
+          std::string(to_string(c.dynamics)) +
+              " has state of its own and runs in continuous time only (time: continuous)");
+  require_positive(c.unicycle.turn_rate_gain, where, "unicycle.turn_rate_gain");
+  require_positive(c.unicycle.max_turn_rate, where, "unicycle.max_turn_rate");
+  require_positive(c.double_integrator.velocity_gain, where, "double_integrator.velocity_gain");
+  require_positive(c.double_integrator.max_acceleration, where,
+                   "double_integrator.max_acceleration");
   require_positive(c.sensing_range, where, "sensing_range");
   require_positive(c.integration_range, where, "integration_range");
   require(std::isfinite(c.epsilon) && c.epsilon >= 0.0, where, "epsilon",

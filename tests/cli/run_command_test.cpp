@@ -88,7 +88,7 @@ TEST(CliRun, BadConfigIsExitTwoNamingTheKey) {
   EXPECT_NE(s.err.find("sigma"), std::string::npos) << s.err;
   const CliResult d = run_cli(kShortRun + "--dynamics unicycle");
   EXPECT_EQ(d.exit_code, 2);
-  EXPECT_NE(d.err.find("not implemented yet"), std::string::npos) << d.err;
+  EXPECT_NE(d.err.find("continuous time only"), std::string::npos) << d.err;
   const CliResult p = run_cli(kShortRun + "--start 0.1,0.1 --epsilon 0.5");
   EXPECT_EQ(p.exit_code, 2);
   EXPECT_NE(p.err.find("start[0]"), std::string::npos) << p.err;

@@ -157,14 +157,16 @@ TEST(Exploration, StartOutsideQEpsilonIsNamed) {
   }
 }
 
-TEST(Exploration, UnimplementedDynamicsAreRejected) {
+TEST(Exploration, ImpossibleDynamicsParameterIsNamed) {
   RunConfig c = base_config("m.json");
   c.dynamics = DynamicsKind::kUnicycle;
+  c.unicycle.max_turn_rate = -1.0;
   try {
     validate(c, "run.json");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not implemented yet"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unicycle.max_turn_rate"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -16,6 +16,7 @@
 #include "dcv/engine/strategy.h"
 #include "dcv/engine/world_snapshot.h"
 #include "dcv/integrators/ode_system.h"
+#include "dcv/integrators/robot_dynamics.h"
 #include "dcv/integrators/run_config.h"
 #include "dcv/integrators/trace.h"
 
@@ -32,7 +33,11 @@ struct ControlSettings {
   double speed = 0.2;      ///< v (normalised law of section 5.2)
   double gain = 1.0;       ///< k of u = −k ∂H/∂p (3.13), folded convention
   double max_speed = 0.2;  ///< u_max of the saturation (3.13)
-  /// Upper bound of ‖ṗ_i‖ (v or u_max): bounds the path travelled in a step.
+  UnicycleGains unicycle{};                    ///< kUnicycle: k_ω, ω_max
+  DoubleIntegratorGains double_integrator{};   ///< kDoubleIntegrator: k_d, a_max
+  double epsilon = 0.0;    ///< ε of Q_ε, for the wall terms of robot_dynamics.h
+  /// Upper bound of ‖ṗ_i‖ (u_max for the single integrator, else v): bounds the path
+  /// travelled in a step.
   double speed_bound() const;
 };
 ControlSettings control_settings(const RunConfig& config);
@@ -40,11 +45,30 @@ ControlSettings control_settings(const RunConfig& config);
 /// ṗ_i for one command: normalised_velocity (kNormalised: constant speed v toward the
 /// target, fallback law of section 5.2.2) or single_integrator_velocity (kSingleIntegrator).
 /// \throws std::invalid_argument for the dynamics that have state of their own (unicycle,
-///         double integrator), which the closed loop does not implement yet.
+///         double integrator): only ClosedLoopModel integrates them (continuous time).
 Vec2 control_velocity(const Command& command, const ControlSettings& control);
 
+/// Numbers of ODE state per robot: 2 (p_x, p_y) for normalised and single integrator,
+/// 3 (p_x, p_y, δ) for the unicycle, 4 (p_x, p_y, ṗ_x, ṗ_y) for the double integrator.
+/// Robot i's block starts at stride·i.
+std::size_t state_stride(DynamicsKind dynamics);
+/// The state at rest: positions, δ_i = headings[i] (unicycle), ṗ_i = 0 (double integrator).
+std::vector<double> initial_state(DynamicsKind dynamics, const std::vector<Vec2>& positions,
+                                  const std::vector<double>& headings);
+std::vector<Vec2> state_positions(DynamicsKind dynamics, std::span<const double> x);
+/// Overwrites the positions of x (the other components are kept).
+void set_state_positions(DynamicsKind dynamics, const std::vector<Vec2>& positions,
+                         std::vector<double>& x);
+/// The unicycle's δ_i wrapped into (−π, π]; empty for the other dynamics.
+std::vector<double> state_headings(DynamicsKind dynamics, std::span<const double> x);
+
 /// The closed-loop model for one frozen snapshot: state x = (p_1x, p_1y, …, p_Nx, p_Ny),
-/// ẋ_i = control_velocity(strategy.command(WorldView(snapshot, p), i)). One event per robot,
+/// ẋ_i = control_velocity(strategy.command(WorldView(snapshot, p), i)) for normalised and
+/// single integrator; for the unicycle x_i = (p_ix, p_iy, δ_i) with (4.38) and
+/// unicycle_input, the view's headings being the δ_i (the `headings` argument is then
+/// ignored); for the double integrator x_i = (p_i, ṗ_i) with p̈_i =
+/// double_integrator_acceleration (robot_dynamics.h); the reference velocity of both is
+/// normalised_velocity(command, v). One event per robot,
 /// "separatrix[i]", g_i = ‖∂H_i/∂p_i‖ − threshold (falling), armed only while the robot's
 /// (frozen) share s̃_i is non-empty (g_i ≡ 1 otherwise). A state outside Q (a trial state of
 /// the solver) makes rhs throw RecoverableRhsError, and disarms the events.
@@ -63,6 +87,10 @@ class ClosedLoopModel final : public OdeSystem {
   std::vector<Command> commands(std::span<const double> x) const;
 
  private:
+  /// ẋ of the unicycle / double integrator from the commands at x.
+  void state_rhs(std::span<const double> x, const std::vector<Command>& commands,
+                 std::span<double> dxdt) const;
+
   const WorldSnapshot* snapshot_;
   const Strategy* strategy_;
   ControlSettings control_;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dcv/integrators/robot_dynamics.h"
 #include "dcv/maps/vec2.h"
 
 namespace dcv {
@@ -93,6 +94,8 @@ struct RunConfig {
   SolverConfig solver;
   QuadratureConfig quadrature;
   SeparatrixConfig separatrix;
+  UnicycleGains unicycle;                   ///< k_ω, ω_max of the unicycle (robot_dynamics.h)
+  DoubleIntegratorGains double_integrator;  ///< k_d, a_max of the PD law (robot_dynamics.h)
 
   std::string out;                      ///< trace file (empty: none)
   std::string svg;                      ///< picture file (empty: none)

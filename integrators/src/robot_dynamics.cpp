@@ -1,0 +1,89 @@
+// Unicycle (4.38)/(4.52) and double-integrator (section 4.2.6) control laws tracking the
+// normalised reference velocity (see robot_dynamics.h).
+#include "dcv/integrators/robot_dynamics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace dcv {
+namespace {
+
+Vec2 closest_point_on_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double len2 = dot(d, d);
+  const double t = len2 > 0.0 ? std::clamp(dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
+  return a + t * d;
+}
+
+Vec2 saturate(Vec2 u, double limit) {
+  const double len = norm(u);
+  return len > limit ? (limit / len) * u : u;
+}
+
+}  // namespace
+
+double wrap_angle(double angle) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  double a = std::remainder(angle, two_pi);  // [−π, π]
+  if (a <= -std::numbers::pi) a += two_pi;
+  return a;
+}
+
+WallClearance wall_clearance(const PolygonMap& map, Vec2 p, double epsilon) {
+  double best = std::numeric_limits<double>::infinity();
+  Vec2 nearest = p;
+  const auto scan = [&](const Ring& ring) {
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const Vec2 q = closest_point_on_segment(p, ring[k], ring[(k + 1) % ring.size()]);
+      const double d = distance(p, q);
+      if (d < best) {
+        best = d;
+        nearest = q;
+      }
+    }
+  };
+  scan(map.boundary);
+  for (const Ring& obstacle : map.obstacles) scan(obstacle);
+  WallClearance w;
+  w.clearance = best - epsilon;
+  if (best > 0.0 && std::isfinite(best)) w.normal = (1.0 / best) * (p - nearest);
+  return w;
+}
+
+UnicycleInput unicycle_input(Vec2 reference_velocity, double heading, const WallClearance& wall,
+                             const UnicycleGains& gains) {
+  const double speed = norm(reference_velocity);
+  if (speed == 0.0) return {};
+  const double error = wrap_angle(std::atan2(reference_velocity.y, reference_velocity.x) - heading);
+  UnicycleInput u;
+  u.omega = std::clamp(gains.turn_rate_gain * error, -gains.max_turn_rate, gains.max_turn_rate);
+  u.v = speed * std::max(0.0, std::cos(error));
+  // Barrier: approach speed toward the nearest wall ≤ k_ω·clearance.
+  const double toward_wall = -dot(Vec2{std::cos(heading), std::sin(heading)}, wall.normal);
+  if (toward_wall > 0.0 && u.v * toward_wall > gains.turn_rate_gain * wall.clearance) {
+    u.v = std::max(0.0, gains.turn_rate_gain * wall.clearance / toward_wall);
+  }
+  return u;
+}
+
+Vec2 double_integrator_acceleration(Vec2 reference_velocity, Vec2 velocity,
+                                    const WallClearance& wall, const DoubleIntegratorGains& gains) {
+  Vec2 u = saturate(gains.velocity_gain * (reference_velocity - velocity), gains.max_acceleration);
+  // Braking, weight σ = clamp(a/(k_d·c) − 1, 0, 1): none while the approach speed a is below
+  // k_d·c, full from 2k_d·c on (there a' ≤ −a²/c, so a/c cannot grow).
+  const double approach = -dot(velocity, wall.normal);
+  const double clearance = std::max(wall.clearance, 1e-9);
+  const double weight =
+      approach > 0.0 ? std::clamp(approach / (gains.velocity_gain * clearance) - 1.0, 0.0, 1.0)
+                     : 0.0;
+  if (weight > 0.0) {
+    const double inward = dot(u, wall.normal);
+    if (inward < 0.0) u = u - (weight * inward) * wall.normal;
+    u = u + (weight * approach * approach / clearance) * wall.normal;
+  }
+  return u;
+}
+
+}  // namespace dcv
