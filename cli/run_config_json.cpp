@@ -121,6 +121,7 @@ void apply_config_json(const nlohmann::json& j, RunConfig& c, const std::string&
     s.number("absolute_tolerance", c.solver.absolute_tolerance);
     s.number("max_step", c.solver.max_step);
     s.number("mapping_spacing", c.solver.mapping_spacing);
+    s.number("min_step", c.solver.min_step);
     s.reject_unknown();
   }
   if (const auto* v = r.get("quadrature")) {
@@ -201,7 +202,8 @@ nlohmann::ordered_json config_to_json(const RunConfig& c) {
   j["solver"] = {{"relative_tolerance", c.solver.relative_tolerance},
                  {"absolute_tolerance", c.solver.absolute_tolerance},
                  {"max_step", c.solver.max_step},
-                 {"mapping_spacing", c.solver.mapping_spacing}};
+                 {"mapping_spacing", c.solver.mapping_spacing},
+                 {"min_step", c.solver.min_step}};
   j["quadrature"] = {{"relative_tolerance", c.quadrature.relative_tolerance},
                      {"absolute_tolerance", c.quadrature.absolute_tolerance},
                      {"max_evaluations", c.quadrature.max_evaluations}};

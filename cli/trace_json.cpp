@@ -84,7 +84,9 @@ nlohmann::ordered_json trace_to_json(const RunConfig& config, const PolygonMap& 
                  {"reinitialisations", s.reinitialisations},
                  {"mapping_updates", s.mapping_updates},
                  {"separatrix_perturbations", s.separatrix_perturbations},
-                 {"fallback_switches", s.fallback_switches}};
+                 {"fallback_switches", s.fallback_switches},
+                 {"euler_steps", s.euler_steps},
+                 {"euler_evaluations", s.euler_evaluations}};
   j["status"] = to_string(trace.status);
   j["status_message"] = trace.status_message;
   j["final_time"] = trace.final_time;

@@ -160,6 +160,20 @@ void ClosedLoopModel::rhs(double /*t*/, std::span<const double> x, std::span<dou
     // A trial state outside Q (or Q_ε): CVODE retries with a smaller step.
     throw RecoverableRhsError(e.what());
   }
+  derivative(x, cmds, dxdt);
+}
+
+void ClosedLoopModel::evaluate(std::span<const double> x, std::span<double> dxdt,
+                               std::span<double> g) const {
+  const std::vector<Command> cmds = commands(x);
+  derivative(x, cmds, dxdt);
+  for (std::size_t i = 0; i < cmds.size(); ++i) {
+    g[i] = snapshot_->share(i).empty() ? 1.0 : equilibrium_measure(cmds[i]) - threshold_;
+  }
+}
+
+void ClosedLoopModel::derivative(std::span<const double> x, const std::vector<Command>& cmds,
+                                 std::span<double> dxdt) const {
   if (control_.dynamics == DynamicsKind::kUnicycle ||
       control_.dynamics == DynamicsKind::kDoubleIntegrator) {
     state_rhs(x, cmds, dxdt);

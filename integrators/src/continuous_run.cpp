@@ -1,6 +1,13 @@
 // Continuous time (ARCHITECTURE.md "Time"): CVODE one step at a time on the closed-loop
 // model of the frozen snapshot; after each step the mapping update senses along the path
 // travelled (dense output), the snapshot is rebuilt and the integrator re-initialised.
+// Where CVODE's steps fall below solver.min_step the right-hand side is discontinuous (the
+// normalised law chatters across a switching surface, e.g. where the visible part of the
+// integration domain changes at a reflex corner, or at a deadlock of Fig. 4.13a): there the
+// run takes explicit Euler steps of min_step instead, a time-stepping approximation of the
+// Filippov (sliding) motion, until the robots have travelled one mapping spacing or
+// max_step has passed, and then gives CVODE the next segment again.
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -31,6 +38,65 @@ class SegmentedSystem final : public OdeSystem {
   int dimension_;
   const ClosedLoopModel* model_ = nullptr;
 };
+
+/// Outcome of an explicit-Euler streak (see the file comment).
+struct EulerStreak {
+  double t = 0.0;                 ///< time reached
+  std::vector<double> x;          ///< state reached
+  std::vector<int> fired_events;  ///< robots whose separatrix event fired at the last step
+  long steps = 0;
+  long evaluations = 0;
+};
+
+/// Explicit Euler steps of length h on the frozen model from (t, x) until every robot's path
+/// reaches `path_limit`, `duration` has passed, t_stop, or a separatrix event (falling
+/// crossing of g) fires. A step that would take a robot out of Q_ε or through a wall is
+/// halved (at most 10 times) and otherwise the streak ends.
+EulerStreak euler_streak(const ClosedLoopModel& model, const detail::ExplorationLoop& loop,
+                         DynamicsKind dynamics, double t, std::vector<double> x, double h,
+                         double duration, double path_limit, double t_stop) {
+  EulerStreak s;
+  const std::size_t n = static_cast<std::size_t>(model.dimension());
+  const std::size_t robots = loop.snapshot().robot_count();
+  std::vector<double> dxdt(n), g(robots), g_before(robots, 1.0), trial(n);
+  std::vector<double> path(robots, 0.0);
+  const double t_end = std::min(t + duration, t_stop);
+  bool first = true;
+  while (t < t_end) {
+    model.evaluate(x, dxdt, g);
+    ++s.evaluations;
+    if (!first) {
+      for (std::size_t i = 0; i < robots; ++i) {
+        if (g_before[i] > 0.0 && g[i] <= 0.0) s.fired_events.push_back(static_cast<int>(i));
+      }
+      if (!s.fired_events.empty()) break;
+    }
+    first = false;
+    g_before = g;
+    double step = std::min(h, t_end - t);
+    bool admissible = false;
+    const std::vector<Vec2> from = state_positions(dynamics, x);
+    for (int halvings = 0; halvings <= 10 && !admissible; ++halvings, step *= 0.5) {
+      for (std::size_t k = 0; k < n; ++k) trial[k] = x[k] + step * dxdt[k];
+      const std::vector<Vec2> to = state_positions(dynamics, trial);
+      admissible = true;
+      for (std::size_t i = 0; i < robots && admissible; ++i) {
+        admissible = loop.admissible(from[i], to[i]);
+      }
+      if (admissible) {
+        for (std::size_t i = 0; i < robots; ++i) path[i] += distance(from[i], to[i]);
+        x = trial;
+        t += step;
+        ++s.steps;
+      }
+    }
+    if (!admissible) break;
+    if (*std::max_element(path.begin(), path.end()) >= path_limit) break;
+  }
+  s.t = t;
+  s.x = std::move(x);
+  return s;
+}
 
 }  // namespace
 
@@ -79,6 +145,9 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     // Start each segment at max_step; the error test shrinks it where needed.
     options.initial_step = config.solver.max_step;
     CvodeIntegrator integrator(system, t, x, options);
+    const double min_step = config.solver.min_step;
+    bool euler_mode = false;  // the last CVODE step fell below min_step
+    long euler_steps = 0, euler_evaluations = 0;
     while (true) {
       if (loop.explored()) return finish(RunStatus::kExplored, "explored fraction reached the target");
       if (loop.stalled(t)) {
@@ -86,9 +155,47 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
                       "no progress with frontier left (docs/time-integration.md)");
       }
       if (t >= config.t_max) return finish(RunStatus::kTMax, "t_max reached with frontier left");
+      if (euler_mode) {
+        EulerStreak e = euler_streak(*model, loop, dynamics, t, x, min_step,
+                                     config.solver.max_step, config.solver.mapping_spacing,
+                                     config.t_max);
+        euler_steps += e.steps;
+        euler_evaluations += e.evaluations;
+        loop.trace().solver.euler_steps = euler_steps;
+        loop.trace().solver.euler_evaluations = euler_evaluations;
+        if (e.steps == 0 && e.fired_events.empty()) {
+          return finish(RunStatus::kSolverFailure,
+                        "explicit step leaves Q_eps at every length down to min_step/1024");
+        }
+        while (static_cast<double>(next_sample) * config.sample_spacing <= e.t) {
+          // Samples inside the streak: the end state (the streak spans ≤ one mapping spacing).
+          loop.sample(static_cast<double>(next_sample) * config.sample_spacing,
+                      state_positions(dynamics, e.x), state_headings(dynamics, e.x));
+          ++next_sample;
+        }
+        x = std::move(e.x);
+        std::vector<Vec2> p = state_positions(dynamics, x);
+        loop.sense(p);
+        for (const int i : e.fired_events) {
+          p[static_cast<std::size_t>(i)] = loop.perturb(e.t, static_cast<std::size_t>(i),
+                                                        p[static_cast<std::size_t>(i)]);
+        }
+        set_state_positions(dynamics, p, x);
+        t = e.t;
+        if (dynamics == DynamicsKind::kUnicycle) loop.set_headings(state_headings(dynamics, x));
+        loop.rebuild(t, p);
+        model = std::make_unique<ClosedLoopModel>(loop.snapshot(), loop.strategy(), control,
+                                                  loop.headings(),
+                                                  config.separatrix.gradient_threshold);
+        system.use(model.get());
+        integrator.reinitialise(t, x, 2.0 * min_step);
+        euler_mode = false;
+        continue;
+      }
       const StepResult r = integrator.step(config.t_max);
       stats = integrator.statistics();
       if (r.status == StepStatus::kFailure) return finish(RunStatus::kSolverFailure, r.message);
+      const double h_taken = integrator.last_step();
       const double t0 = t;
       const double t1 = r.t;
       // Samples inside the step, interpolated with the snapshot the step was taken with.
@@ -124,7 +231,10 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
                                                 loop.headings(),
                                                 config.separatrix.gradient_threshold);
       system.use(model.get());
-      integrator.reinitialise(t, x);
+      // The next segment starts at twice the step just taken (the error test shrinks it
+      // where needed), which saves the rejections of a restart at max_step.
+      euler_mode = h_taken < min_step;
+      integrator.reinitialise(t, x, std::clamp(2.0 * h_taken, min_step, config.solver.max_step));
     }
   } catch (const std::exception& e) {
     return finish(RunStatus::kSolverFailure, e.what());

@@ -243,6 +243,17 @@ void CvodeIntegrator::reinitialise(double t, std::span<const double> x) {
   m.rhs_error.clear();
 }
 
+void CvodeIntegrator::reinitialise(double t, std::span<const double> x, double initial_step) {
+  reinitialise(t, x);
+  check(CVodeSetInitStep(impl_->cvode.get(), initial_step), "CVodeSetInitStep");
+}
+
+double CvodeIntegrator::last_step() const {
+  double h = 0.0;
+  check(CVodeGetLastStep(impl_->cvode.get(), &h), "CVodeGetLastStep");
+  return h;
+}
+
 SolverStatistics CvodeIntegrator::statistics() const {
   const SolverStatistics seg = impl_->current_segment();
   SolverStatistics s = impl_->finished;

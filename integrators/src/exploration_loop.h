@@ -53,6 +53,8 @@ class ExplorationLoop {
 
   /// p + d if that point is in Q_ε and [p, p + d] ⊂ Q, else with d halved (≤ 30 times).
   Vec2 admissible_move(Vec2 p, Vec2 d) const;
+  /// `to` is in Q_ε and the segment [from, to] does not leave Q.
+  bool admissible(Vec2 from, Vec2 to) const;
 
   ExplorationResult finish(double t, RunStatus status, std::string message,
                            const std::vector<Vec2>& positions);
@@ -60,7 +62,6 @@ class ExplorationLoop {
   static constexpr int kStallPerturbations = 5;
 
  private:
-  bool admissible(Vec2 from, Vec2 to) const;
 
   const RunConfig& config_;
   const MapIndices& indices_;

@@ -130,6 +130,9 @@ void validate(const RunConfig& c, const std::string& where) {
   require_positive(c.solver.absolute_tolerance, where, "solver.absolute_tolerance");
   require_positive(c.solver.max_step, where, "solver.max_step");
   require_positive(c.solver.mapping_spacing, where, "solver.mapping_spacing");
+  require_positive(c.solver.min_step, where, "solver.min_step");
+  require(c.solver.min_step <= c.solver.max_step, where, "solver.min_step",
+          "must not exceed solver.max_step");
   require_positive(c.quadrature.relative_tolerance, where, "quadrature.relative_tolerance");
   require_positive(c.quadrature.absolute_tolerance, where, "quadrature.absolute_tolerance");
   require(c.quadrature.max_evaluations >= 1000, where, "quadrature.max_evaluations",

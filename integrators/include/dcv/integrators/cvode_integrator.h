@@ -68,6 +68,10 @@ class CvodeIntegrator {
   std::vector<double> interpolate(double t) const;
   /// Restarts at (t, x) after a discrete change of the model (a mapping update).
   void reinitialise(double t, std::span<const double> x);
+  /// Re-initialises like reinitialise(t, x) and starts the new segment with step h (> 0).
+  void reinitialise(double t, std::span<const double> x, double initial_step);
+  /// Length of the last internal step taken (0 before the first).
+  double last_step() const;
   SolverStatistics statistics() const;
 
  private:

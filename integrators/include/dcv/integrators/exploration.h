@@ -69,7 +69,7 @@ std::vector<double> state_headings(DynamicsKind dynamics, std::span<const double
 /// ignored); for the double integrator x_i = (p_i, ṗ_i) with p̈_i =
 /// double_integrator_acceleration (robot_dynamics.h); the reference velocity of both is
 /// normalised_velocity(command, v). One event per robot,
-/// "separatrix[i]", g_i = ‖∂H_i/∂p_i‖ − threshold (falling), armed only while the robot's
+/// "separatrix[i]", g_i = equilibrium_measure (strategy.h) − threshold (falling), armed only while the robot's
 /// (frozen) share s̃_i is non-empty (g_i ≡ 1 otherwise). A state outside Q (a trial state of
 /// the solver) makes rhs throw RecoverableRhsError, and disarms the events.
 /// Immutable; keeps references to the snapshot and the strategy.
@@ -85,8 +85,13 @@ class ClosedLoopModel final : public OdeSystem {
 
   /// Every robot's command at state x (one WorldView). \throws what Strategy::command throws.
   std::vector<Command> commands(std::span<const double> x) const;
+  /// rhs and event_values from one evaluation of the commands at x (the explicit steps of
+  /// the continuous run's sliding-mode fallback). \throws what Strategy::command throws.
+  void evaluate(std::span<const double> x, std::span<double> dxdt, std::span<double> g) const;
 
  private:
+  void derivative(std::span<const double> x, const std::vector<Command>& commands,
+                  std::span<double> dxdt) const;
   /// ẋ of the unicycle / double integrator from the commands at x.
   void state_rhs(std::span<const double> x, const std::vector<Command>& commands,
                  std::span<double> dxdt) const;

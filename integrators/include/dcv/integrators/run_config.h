@@ -49,6 +49,10 @@ struct SolverConfig {
   double absolute_tolerance = 1e-5;
   double max_step = 0.5;             ///< s; bounds the path between mapping updates
   double mapping_spacing = 0.05;     ///< m; sensing samples along a step's path
+  /// s; below this CVODE step length the run takes explicit Euler steps of this length
+  /// (a discontinuous right-hand side: sliding modes, chattering at deadlocks). Euler's local
+  /// error ½h²·v·|δ̇| is ~1e-5 m at v = 0.2 m/s and a turn rate of 1 rad/s.
+  double min_step = 1e-2;
 };
 
 /// Tolerance of the adaptive cubature of A_φ, m_φ, H over the integration domain (3.14),

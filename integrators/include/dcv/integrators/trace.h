@@ -63,6 +63,8 @@ struct SolverSummary {
   long mapping_updates = 0;      ///< sensed polygons added to the explored set
   long separatrix_perturbations = 0;
   long fallback_switches = 0;
+  long euler_steps = 0;          ///< explicit steps of the sliding-mode fallback (continuous)
+  long euler_evaluations = 0;    ///< right-hand-side evaluations of those steps
 };
 
 struct Trace {
