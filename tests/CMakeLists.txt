@@ -41,6 +41,7 @@ dcv_add_test_suite(dcv_integrators_tests
     integrators/cvode_integrator_test.cpp
     integrators/exploration_test.cpp
     integrators/dynamics_test.cpp
+    integrators/scenario_test.cpp
   LIBS dcv::integrators)
 
 dcv_add_test_suite(dcv_analysis_tests
