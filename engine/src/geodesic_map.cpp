@@ -127,6 +127,36 @@ double GeodesicMap::distance(Vec2 p, Vec2 q) const {
 
 bool GeodesicMap::visible(Vec2 p, Vec2 q) const { return impl_->vis.visible(p, q); }
 
+GeodesicSource::GeodesicSource(const GeodesicMap& map, Vec2 p) : map_(&map), p_(p) {
+  const GeodesicMap::Impl& m = map.impl();
+  reach_.assign(m.n, kInf);
+  first_.assign(m.n, -1);
+  for (auto [u, du] : m.visible_nodes(p)) {
+    for (int w = 0; w < m.n; ++w) {
+      const double l = du + m.d(u, w);
+      if (l < reach_[w]) reach_[w] = l, first_[w] = u;
+    }
+  }
+}
+
+GeodesicSource::Start GeodesicSource::path_start(Vec2 q) const {
+  const GeodesicMap::Impl& m = map_->impl();
+  if (q == p_ || m.vis.visible(p_, q)) return {dcv::distance(p_, q), q};
+  // As Impl::route: last nodes w tangent towards q, cheapest first; the first one that q
+  // sees ends the search.
+  std::vector<std::pair<double, int>> cands;
+  cands.reserve(m.n);
+  for (int w = 0; w < m.n; ++w) {
+    if (first_[w] < 0 || !m.tangent(w, q)) continue;
+    cands.push_back({reach_[w] + dcv::distance(m.nodes[w], q), w});
+  }
+  std::sort(cands.begin(), cands.end());
+  for (const auto& [length, w] : cands) {
+    if (m.vis.visible(q, m.nodes[w])) return {length, m.nodes[first_[w]]};
+  }
+  return {kInf, {}};
+}
+
 std::vector<Vec2> GeodesicMap::shortest_path(Vec2 p, Vec2 q) const {
   if (p == q) return {p};
   const auto r = impl_->route(p, q);

@@ -1,4 +1,5 @@
 // The closed-loop model ẋ = F(x; S) of Fig. 4.8 for a frozen snapshot (Assumption 4.1).
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -41,8 +42,23 @@ double ControlSettings::speed_bound() const {
 }
 
 ControlSettings control_settings(const RunConfig& c) {
-  return ControlSettings{c.dynamics,  c.speed,     c.gain, c.max_speed, c.unicycle,
-                         c.double_integrator, c.epsilon};
+  ControlSettings s{c.dynamics,  c.speed,     c.gain, c.max_speed, c.unicycle,
+                    c.double_integrator, c.epsilon};
+  if (c.strategy == StrategyKind::kOrientation && c.time == TimeMode::kContinuous) {
+    s.heading_slowdown = c.integration_range;
+  }
+  return s;
+}
+
+Vec2 reference_velocity(const Command& command, Vec2 p, const ControlSettings& control) {
+  const bool state_carrying = control.dynamics == DynamicsKind::kUnicycle ||
+                              control.dynamics == DynamicsKind::kDoubleIntegrator;
+  const Vec2 v = state_carrying ? normalised_velocity(command, control.speed)
+                                : control_velocity(command, control);
+  if (control.heading_slowdown > 0.0 && command.mode == RobotMode::kExplore) {
+    return std::min(1.0, distance(command.target, p) / control.heading_slowdown) * v;
+  }
+  return v;
 }
 
 Vec2 control_velocity(const Command& command, const ControlSettings& control) {
@@ -180,7 +196,7 @@ void ClosedLoopModel::derivative(std::span<const double> x, const std::vector<Co
     return;
   }
   for (std::size_t i = 0; i < cmds.size(); ++i) {
-    const Vec2 v = control_velocity(cmds[i], control_);
+    const Vec2 v = reference_velocity(cmds[i], {x[2 * i], x[2 * i + 1]}, control_);
     dxdt[2 * i] = v.x;
     dxdt[2 * i + 1] = v.y;
   }
@@ -193,7 +209,7 @@ void ClosedLoopModel::state_rhs(std::span<const double> x, const std::vector<Com
   for (std::size_t i = 0; i < cmds.size(); ++i) {
     const std::size_t k = stride * i;
     const Vec2 p{x[k], x[k + 1]};
-    const Vec2 w = normalised_velocity(cmds[i], control_.speed);
+    const Vec2 w = reference_velocity(cmds[i], p, control_);
     const WallClearance wall = wall_clearance(map, p, control_.epsilon);
     if (control_.dynamics == DynamicsKind::kUnicycle) {
       // (4.38): ṗ = v(cos δ, sin δ), δ̇ = ω.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <stdexcept>
 
 #include "dcv/integrators/cvode_integrator.h"
 #include "exploration_loop.h"
@@ -98,6 +99,16 @@ EulerStreak euler_streak(const ClosedLoopModel& model, const detail::Exploration
   return s;
 }
 
+/// The separatrix event's threshold: the configured one for the exploration strategies; −1
+/// (the measure is ≥ 0, so g ≥ 1 never crosses) for static coverage, whose equilibria are
+/// the goal (section 3.1) and must not be perturbed.
+double separatrix_threshold(const RunConfig& config) {
+  const bool coverage = config.strategy == StrategyKind::kCoverageCover ||
+                        config.strategy == StrategyKind::kCoverageArea ||
+                        config.strategy == StrategyKind::kCoverageLimited;
+  return coverage ? -1.0 : config.separatrix.gradient_threshold;
+}
+
 }  // namespace
 
 ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indices,
@@ -120,7 +131,13 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     record_statistics(stats);
     const std::vector<Vec2> p = state_positions(dynamics, x);
     if (loop.trace().samples.empty() || loop.trace().samples.back().t < t) {
-      loop.sample(t, p, state_headings(dynamics, x));
+      // After a failure the state may be one the strategy refuses (outside Q): the trace
+      // then ends with the last good sample, and the status says why.
+      try {
+        loop.sample(t, p, state_headings(dynamics, x));
+      } catch (const std::invalid_argument&) {
+        if (status != RunStatus::kSolverFailure) throw;
+      }
     }
     return loop.finish(t, status, std::move(message), p);
   };
@@ -133,7 +150,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     const ControlSettings control = loop.control();
     auto model = std::make_unique<ClosedLoopModel>(loop.snapshot(), loop.strategy(), control,
                                                    loop.headings(),
-                                                   config.separatrix.gradient_threshold);
+                                                   separatrix_threshold(config));
     SegmentedSystem system(model->dimension());
     system.use(model.get());
     CvodeOptions options;
@@ -186,7 +203,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
         loop.rebuild(t, p);
         model = std::make_unique<ClosedLoopModel>(loop.snapshot(), loop.strategy(), control,
                                                   loop.headings(),
-                                                  config.separatrix.gradient_threshold);
+                                                  separatrix_threshold(config));
         system.use(model.get());
         integrator.reinitialise(t, x, 2.0 * min_step);
         euler_mode = false;
@@ -198,6 +215,22 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       const double h_taken = integrator.last_step();
       const double t0 = t;
       const double t1 = r.t;
+      {
+        // CVODE accepts a step on its error estimate without evaluating the model at the
+        // step's end, which may lie outside Q_ε (or across a wall corner): such a step is
+        // discarded and the segment redone with the admissibility-checked explicit steps.
+        const std::vector<Vec2> from = state_positions(dynamics, x);
+        const std::vector<Vec2> to = state_positions(dynamics, integrator.state());
+        bool admissible = true;
+        for (std::size_t i = 0; i < from.size() && admissible; ++i) {
+          admissible = loop.admissible(from[i], to[i]);
+        }
+        if (!admissible) {
+          integrator.reinitialise(t, x, min_step);
+          euler_mode = true;
+          continue;
+        }
+      }
       // Samples inside the step, interpolated with the snapshot the step was taken with.
       while (static_cast<double>(next_sample) * config.sample_spacing <= t1) {
         const double ts = static_cast<double>(next_sample) * config.sample_spacing;
@@ -229,7 +262,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       loop.rebuild(t, p);
       model = std::make_unique<ClosedLoopModel>(loop.snapshot(), loop.strategy(), control,
                                                 loop.headings(),
-                                                config.separatrix.gradient_threshold);
+                                                separatrix_threshold(config));
       system.use(model.get());
       // The next segment starts at twice the step just taken (the error test shrinks it
       // where needed), which saves the rejections of a restart at max_step.

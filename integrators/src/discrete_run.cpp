@@ -11,6 +11,10 @@ namespace dcv {
 ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indices,
                                const std::vector<Vec2>& starts) {
   detail::ExplorationLoop loop(config, indices);
+  // Static coverage (section 3.1): its equilibria are the goal, never perturbed.
+  const bool coverage = config.strategy == StrategyKind::kCoverageCover ||
+                        config.strategy == StrategyKind::kCoverageArea ||
+                        config.strategy == StrategyKind::kCoverageLimited;
   std::vector<Vec2> p = starts;
   double t = 0.0;
   long next_sample = 1;
@@ -43,7 +47,7 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
         // A robot with frontier left whose gradient vanished sits on a separatrix
         // (Cor. 4.2/4.4): the seeded perturbation replaces its step.
         if (!loop.snapshot().share(i).empty() &&
-            equilibrium_measure(c) < config.separatrix.gradient_threshold &&
+            equilibrium_measure(c) < config.separatrix.gradient_threshold && !coverage &&
             config.strategy != StrategyKind::kOrientation) {
           next[i] = loop.perturb(t, i, p[i]);
         } else {

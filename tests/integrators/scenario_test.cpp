@@ -167,14 +167,13 @@ TEST(Scenario, CoverageCoverReachesCentroidalVoronoiConfiguration) {
   c.strategy = StrategyKind::kCoverageCover;
   c.dynamics = DynamicsKind::kSingleIntegrator;
   c.start = {{2.0, 2.0}, {4.0, 3.0}, {3.0, 6.0}, {6.0, 5.0}};
-  c.separatrix.gradient_threshold = 1e-12;
-  c.t_max = 150;
+  c.t_max = 75;
   c.sample_spacing = 1;
   // Measured: max ‖p_i − m_φ‖ = 0.04 m at t = 40 s (speed saturated at u_max = 0.2 m/s until
-  // t ≈ 30 s), 2e-3 m at 60 s; the stall watch ends the run at t ≈ 68 s.
+  // t ≈ 30 s), 2e-3 m at 60 s. Coverage never stalls and is never perturbed: it runs to t_max.
   const ExplorationResult r = run_continuous(c, indices, start_positions(c, indices, "test"));
-  EXPECT_TRUE(r.trace.status == RunStatus::kTMax || r.trace.status == RunStatus::kStalled)
-      << to_string(r.trace.status) << ": " << r.trace.status_message;
+  EXPECT_EQ(r.trace.status, RunStatus::kTMax) << r.trace.status_message;
+  EXPECT_EQ(r.trace.solver.separatrix_perturbations, 0);
   expect_invariants(r.trace, indices, c.epsilon);
   ASSERT_GE(r.trace.samples.size(), 3u);
   const TraceSample& last = r.trace.samples.back();

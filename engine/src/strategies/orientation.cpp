@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "dcv/engine/star_domain_ops.h"
 #include "dcv/engine/strategies/centroidal.h"
@@ -15,29 +16,36 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kGoldenTolerance = 1e-10;
 
-/// α of (4.40): γ = β − δ shifted by ±2π into [−π, π].
+/// α of (4.40): γ = β − δ shifted by multiples of 2π into [−π, π]. β and δ are angles in
+/// [−π, π] here, so one or two shifts suffice; std::remainder is the fallback for anything
+/// else (it was 28 % of a continuous orientation run as the only path).
 double wrapped_angle(double beta, double delta) {
-  double g = std::remainder(beta - delta, 2 * kPi);
-  if (g < -kPi) g += 2 * kPi;
+  double g = beta - delta;
   if (g > kPi) g -= 2 * kPi;
+  else if (g < -kPi) g += 2 * kPi;
+  if (g > kPi || g < -kPi) {
+    g = std::remainder(g, 2 * kPi);
+    if (g < -kPi) g += 2 * kPi;
+    if (g > kPi) g -= 2 * kPi;
+  }
   return g;
 }
 
-/// d_g(p, q) and ∠e(p, q); false if q == p or no path exists.
-bool transform(const MapIndices& indices, Vec2 p, Vec2 q, double& d, double& angle) {
-  if (indices.convex()) {
+/// d_g(p, q) and ∠e(p, q) (Def. 4.1, the transform q* = T_p(q)) from the robot's position
+/// p = source.source(); false if q == p or no path exists. `source` is null in a convex map.
+bool transform(const GeodesicSource* source, Vec2 p, Vec2 q, double& d, double& angle) {
+  if (!source) {
     const Vec2 v = q - p;
     d = norm(v);
     if (!(d > 0)) return false;
     angle = std::atan2(v.y, v.x);
     return true;
   }
-  const std::vector<Vec2> path = indices.geodesic().shortest_path(p, q);
-  if (path.size() < 2) return false;
-  d = 0;
-  for (std::size_t k = 0; k + 1 < path.size(); ++k) d += distance(path[k], path[k + 1]);
-  const Vec2 e = path[1] - path[0];
+  const GeodesicSource::Start s = source->path_start(q);
+  if (!std::isfinite(s.length) || !(s.length > 0)) return false;
+  const Vec2 e = s.first - p;
   if (!(norm(e) > 0)) return false;
+  d = s.length;
   angle = std::atan2(e.y, e.x);
   return true;
 }
@@ -88,6 +96,9 @@ HeadingObjective::HeadingObjective(const WorldView& view, std::size_t i,
   const Vec2 p = view.position(i);
   const MapIndices& indices = view.indices();
   const double inv_two_sigma_sq = 1.0 / (2.0 * parameters.sigma * parameters.sigma);
+  std::optional<GeodesicSource> source;
+  if (!indices.convex()) source.emplace(indices.geodesic(), p);
+  const GeodesicSource* from = source ? &*source : nullptr;
   for (const Segment2& s : polyline_segments(view.snapshot().share(i).pieces)) {
     const double len = distance(s.a, s.b);
     const int pieces = std::max(1, static_cast<int>(std::ceil(len / parameters.orientation_node_spacing)));
@@ -97,7 +108,7 @@ HeadingObjective::HeadingObjective(const WorldView& view, std::size_t i,
         const double t = (k + 0.5 * (1.0 + kNodes[n])) / pieces;
         const Vec2 q = s.a + t * (s.b - s.a);
         double d = 0, angle = 0;
-        if (!transform(indices, p, q, d, angle)) continue;
+        if (!transform(from, p, q, d, angle)) continue;
         const double phi = parameters.prior_density ? parameters.prior_density->value(q) : 1.0;
         weight_.push_back(0.5 * h * kWeights[n] * phi * std::exp(-d * d * inv_two_sigma_sq));
         direction_.push_back(angle);
@@ -193,11 +204,14 @@ Command OrientationDisCoverage::do_command(const WorldView& view, std::size_t i)
   const MapIndices& indices = view.indices();
   const double inv_two_sigma_sq = 1.0 / (2.0 * parameters_.sigma * parameters_.sigma);
   const double inv_two_theta_sq = 1.0 / (2.0 * parameters_.theta * parameters_.theta);
+  std::optional<GeodesicSource> source;
+  if (!indices.convex()) source.emplace(indices.geodesic(), p);
+  const GeodesicSource* from = source ? &*source : nullptr;
   std::vector<LineSegment> segments;
   for (const Segment2& s : polyline_segments(share.pieces)) segments.push_back({s.a, s.b});
   const auto integrand = [&](Vec2 q) {
     double d = 0, angle = 0;
-    if (!transform(indices, p, q, d, angle)) return 0.0;
+    if (!transform(from, p, q, d, angle)) return 0.0;
     const double a = wrapped_angle(angle, best);
     const double phi = parameters_.prior_density ? parameters_.prior_density->value(q) : 1.0;
     return std::exp(-a * a * inv_two_theta_sq - d * d * inv_two_sigma_sq) * phi;

@@ -68,6 +68,31 @@ class GeodesicMap {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Shortest paths from one fixed source p to many targets q (the frontier nodes of the
+/// orientation objective (4.49), all seen from the same robot): the reflex vertices visible
+/// from p and the graph distances through them are computed once, so a query costs one
+/// visibility test when q is visible from p and otherwise the tangent candidates at q,
+/// cheapest first, until one is visible — the same answer as GeodesicMap::shortest_path.
+/// Keeps a pointer to `map`, which must outlive it.
+class GeodesicSource {
+ public:
+  GeodesicSource(const GeodesicMap& map, Vec2 p);
+
+  struct Start {
+    double length = 0.0;  ///< d_g(p, q); +∞ if no path
+    Vec2 first{};         ///< the first point after p on the path: q itself, or a reflex vertex
+  };
+  /// d_g(p, q) and the end of the first path segment (Def. 4.1: e(p, q) points at it).
+  Start path_start(Vec2 q) const;
+  Vec2 source() const { return p_; }
+
+ private:
+  const GeodesicMap* map_;
+  Vec2 p_;
+  std::vector<double> reach_;  ///< per reflex node w: min over u visible from p of |p−u| + d(u, w)
+  std::vector<int> first_;     ///< the u attaining it (−1 if unreachable)
+};
+
 /// Result of a distance query to a set of segments.
 struct SegmentDistance {
   double distance = 0;  ///< d_g(q, segments); +∞ if there are no segments or no path

@@ -25,7 +25,10 @@ struct Vec2 {
 constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 /// z-component of the 3-D cross product (a, 0) × (b, 0).
 constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+/// Euclidean length by √(x² + y²): map coordinates are metres, so neither overflow nor
+/// underflow is a concern, and std::hypot's guard against them made it 10–40 % of a run's
+/// time (the frontier density's distance queries).
+inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
 
 /// Euclidean distance from p to the closed segment [a, b] (a == b allowed), in double
