@@ -27,6 +27,7 @@ dcv_add_test_suite(dcv_engine_tests
     engine/geodesic_test.cpp
     engine/voronoi_test.cpp
     engine/explored_set_test.cpp
+    engine/explored_set_union_test.cpp
     engine/star_domain_ops_test.cpp
     engine/density_test.cpp
     engine/quadrature_test.cpp

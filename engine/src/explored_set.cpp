@@ -175,6 +175,27 @@ bool consistent_union(const BMulti& a, const BMulti& b, const BMulti& u) {
 }
 }  // namespace
 
+namespace {
+/// `m` with every vertex rounded to a multiple of `grid` (m), repeated vertices removed and
+/// then simplified by Douglas–Peucker at `grid`: the near-coincident and near-collinear
+/// vertices that defeat Boost.Geometry's overlay are gone, the shape moves by ≤ ~2·grid.
+BMulti regularised(const BMulti& m, double grid) {
+  BMulti snapped = m;
+  for (BPolygon& poly : snapped) {
+    const auto snap = [grid](BRing& ring) {
+      for (BPoint& p : ring) p = {std::round(p.x / grid) * grid, std::round(p.y / grid) * grid};
+    };
+    snap(poly.outer());
+    for (BRing& inner : poly.inners()) snap(inner);
+  }
+  bg::unique(snapped);
+  bg::correct(snapped);
+  BMulti out;
+  bg::simplify(snapped, out, grid);
+  return out;
+}
+}  // namespace
+
 BMulti checked_union(const BMulti& a, const BMulti& b) {
   BMulti u;
   bg::union_(a, b, u);
@@ -184,6 +205,19 @@ BMulti checked_union(const BMulti& a, const BMulti& b) {
   BMulti swapped;
   bg::union_(b, a, swapped);
   if (consistent_union(a, b, swapped)) return swapped;
+  // Last resort: both operands regularised at 1 nm, then 0.1 µm — far below the sensing
+  // arcs' chord tolerance (1 mm), so the explored set is unchanged at any scale that matters.
+  // Seen in a four-room run: the tile's U held two polygons meeting at vertices 2e-15 m apart
+  // and all three unions above returned an empty set.
+  for (const double grid : {1e-9, 1e-7}) {
+    const BMulti base = regularised(a, grid), piece = regularised(b, grid);
+    if (piece.empty() || !bg::is_valid(piece) || !bg::is_valid(base)) continue;
+    u.clear();
+    bg::union_(base, piece, u);
+    if (consistent_union(base, piece, u)) return u;
+    u = union_with_rescaling(base, piece);
+    if (consistent_union(base, piece, u)) return u;
+  }
   throw std::runtime_error("ExploredSet: polygon union failed its consistency check");
 }
 
