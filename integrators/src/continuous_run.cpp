@@ -103,10 +103,7 @@ EulerStreak euler_streak(const ClosedLoopModel& model, const detail::Exploration
 /// (the measure is ≥ 0, so g ≥ 1 never crosses) for static coverage, whose equilibria are
 /// the goal (section 3.1) and must not be perturbed.
 double separatrix_threshold(const RunConfig& config) {
-  const bool coverage = config.strategy == StrategyKind::kCoverageCover ||
-                        config.strategy == StrategyKind::kCoverageArea ||
-                        config.strategy == StrategyKind::kCoverageLimited;
-  return coverage ? -1.0 : config.separatrix.gradient_threshold;
+  return is_coverage(config.strategy) ? -1.0 : config.separatrix.gradient_threshold;
 }
 
 }  // namespace
@@ -148,11 +145,20 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     x = initial_state(dynamics, starts, loop.headings());
     loop.sample(t, starts, state_headings(dynamics, x));
     const ControlSettings control = loop.control();
-    auto model = std::make_unique<ClosedLoopModel>(loop.snapshot(), loop.strategy(), control,
-                                                   loop.headings(),
-                                                   separatrix_threshold(config));
+    const auto model_of_snapshot = [&] {
+      return std::make_unique<ClosedLoopModel>(loop.snapshot(), loop.strategy(), control,
+                                               loop.headings(), separatrix_threshold(config));
+    };
+    auto model = model_of_snapshot();
     SegmentedSystem system(model->dimension());
     system.use(model.get());
+    // After a mapping update at (t, p): headings, snapshot, model of the new snapshot.
+    const auto rebuild = [&](double at, const std::vector<Vec2>& positions) {
+      if (dynamics == DynamicsKind::kUnicycle) loop.set_headings(state_headings(dynamics, x));
+      loop.rebuild(at, positions);
+      model = model_of_snapshot();
+      system.use(model.get());
+    };
     CvodeOptions options;
     options.relative_tolerance = config.solver.relative_tolerance;
     options.absolute_tolerance = config.solver.absolute_tolerance;
@@ -199,12 +205,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
         }
         set_state_positions(dynamics, p, x);
         t = e.t;
-        if (dynamics == DynamicsKind::kUnicycle) loop.set_headings(state_headings(dynamics, x));
-        loop.rebuild(t, p);
-        model = std::make_unique<ClosedLoopModel>(loop.snapshot(), loop.strategy(), control,
-                                                  loop.headings(),
-                                                  separatrix_threshold(config));
-        system.use(model.get());
+        rebuild(t, p);
         integrator.reinitialise(t, x, 2.0 * min_step);
         euler_mode = false;
         continue;
@@ -258,12 +259,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
         set_state_positions(dynamics, p, x);
       }
       t = t1;
-      if (dynamics == DynamicsKind::kUnicycle) loop.set_headings(state_headings(dynamics, x));
-      loop.rebuild(t, p);
-      model = std::make_unique<ClosedLoopModel>(loop.snapshot(), loop.strategy(), control,
-                                                loop.headings(),
-                                                separatrix_threshold(config));
-      system.use(model.get());
+      rebuild(t, p);
       // The next segment starts at twice the step just taken (the error test shrinks it
       // where needed), which saves the rejections of a restart at max_step.
       euler_mode = h_taken < min_step;

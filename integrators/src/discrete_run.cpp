@@ -12,9 +12,7 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
                                const std::vector<Vec2>& starts) {
   detail::ExplorationLoop loop(config, indices);
   // Static coverage (section 3.1): its equilibria are the goal, never perturbed.
-  const bool coverage = config.strategy == StrategyKind::kCoverageCover ||
-                        config.strategy == StrategyKind::kCoverageArea ||
-                        config.strategy == StrategyKind::kCoverageLimited;
+  const bool coverage = is_coverage(config.strategy);
   std::vector<Vec2> p = starts;
   double t = 0.0;
   long next_sample = 1;

@@ -101,10 +101,7 @@ double ExplorationLoop::stall_window() const {
 bool ExplorationLoop::stalled(double t) const {
   // Static coverage (section 3.1) has no exploration goal: its equilibrium, a centroidal
   // Voronoi configuration, is the result, not a deadlock; such runs go on to t_max.
-  const bool coverage = config_.strategy == StrategyKind::kCoverageCover ||
-                        config_.strategy == StrategyKind::kCoverageArea ||
-                        config_.strategy == StrategyKind::kCoverageLimited;
-  if (coverage || explored() || snapshot_->frontier().empty()) return false;
+  if (is_coverage(config_.strategy) || explored() || snapshot_->frontier().empty()) return false;
   return t - check_t_ >= stall_window() || check_perturbations_ >= kStallPerturbations;
 }
 

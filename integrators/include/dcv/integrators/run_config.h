@@ -105,6 +105,14 @@ struct RunConfig {
   std::string svg;                      ///< picture file (empty: none)
 };
 
+/// The static coverage strategies of section 3.1: no exploration goal; their equilibrium (a
+/// centroidal Voronoi configuration) is the result, so they never stall and are never
+/// perturbed at a separatrix.
+constexpr bool is_coverage(StrategyKind s) {
+  return s == StrategyKind::kCoverageCover || s == StrategyKind::kCoverageArea ||
+         s == StrategyKind::kCoverageLimited;
+}
+
 /// Stable names used in configs, flags and traces.
 const char* to_string(StrategyKind);
 const char* to_string(DynamicsKind);
