@@ -2,19 +2,9 @@
 
 #include <algorithm>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include "dcv/maps/exact_orientation.h"
 
 namespace dcv::detail {
-namespace {
-
-using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-CGAL::Orientation orient(Vec2 a, Vec2 b, Vec2 c) {
-  return CGAL::orientation(Epick::Point_2(a.x, a.y), Epick::Point_2(b.x, b.y),
-                           Epick::Point_2(c.x, c.y));
-}
-
-}  // namespace
 
 Side side_of_ring(const Ring& ring, Vec2 q) {
   // Crossing number of the horizontal ray to the right of q, with the half-open rule
@@ -24,7 +14,7 @@ Side side_of_ring(const Ring& ring, Vec2 q) {
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 a = ring[i];
     const Vec2 b = ring[(i + 1) % n];
-    const CGAL::Orientation o = orient(a, b, q);
+    const CGAL::Orientation o = exact_orientation(a, b, q);
     if (o == CGAL::COLLINEAR && std::min(a.x, b.x) <= q.x && q.x <= std::max(a.x, b.x) &&
         std::min(a.y, b.y) <= q.y && q.y <= std::max(a.y, b.y)) {
       return Side::kOnBoundary;

@@ -7,6 +7,8 @@
 #include <map>
 #include <utility>
 
+#include "dcv/maps/exact_orientation.h"
+
 namespace dcv {
 namespace {
 
@@ -16,7 +18,7 @@ using EPoint = Epick::Point_2;
 EPoint ep(Vec2 v) { return EPoint(v.x, v.y); }
 
 /// Exact sign of cross(b − a, c − a): +1 left turn, −1 right turn, 0 collinear.
-int orient(Vec2 a, Vec2 b, Vec2 c) { return static_cast<int>(CGAL::orientation(ep(a), ep(b), ep(c))); }
+int orient(Vec2 a, Vec2 b, Vec2 c) { return static_cast<int>(exact_orientation(a, b, c)); }
 
 /// x lies strictly between a and b, given that a, x, b are collinear.
 bool strictly_between(Vec2 a, Vec2 x, Vec2 b) {

@@ -1,27 +1,19 @@
 #include "visibility_segments.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "dcv/maps/exact_orientation.h"
+
 namespace dcv::detail {
 namespace {
-
-using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-/// Exact sign of cross(b − a, c − a) on double input (filtered exact predicate).
-CGAL::Orientation orient(Vec2 a, Vec2 b, Vec2 c) {
-  return CGAL::orientation(Epick::Point_2(a.x, a.y), Epick::Point_2(b.x, b.y),
-                           Epick::Point_2(c.x, c.y));
-}
 
 /// Exact: q on the closed segment [a, b].
 bool on_segment(Vec2 q, Vec2 a, Vec2 b) {
   if (q.x < std::min(a.x, b.x) || q.x > std::max(a.x, b.x)) return false;
   if (q.y < std::min(a.y, b.y) || q.y > std::max(a.y, b.y)) return false;
-  return orient(a, b, q) == CGAL::COLLINEAR;
+  return exact_orientation(a, b, q) == CGAL::COLLINEAR;
 }
 
 }  // namespace
@@ -106,7 +98,7 @@ Side MapSegments::locate(Vec2 q) const {
     if (a_above == b_above) continue;
     // Edge oriented upwards (lower → upper): q strictly left ⇔ crossing right of q.
     const Vec2 lower = a_above ? s.b : s.a, upper = a_above ? s.a : s.b;
-    if (orient(lower, upper, q) == CGAL::LEFT_TURN) inside = !inside;
+    if (exact_orientation(lower, upper, q) == CGAL::LEFT_TURN) inside = !inside;
   }
   return inside ? Side::kInside : Side::kOutside;
 }

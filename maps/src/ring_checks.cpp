@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "dcv/maps/input_error.h"
+#include "dcv/maps/exact_orientation.h"
 
 namespace dcv::detail {
 namespace {
@@ -22,13 +23,12 @@ using IPoint = Epick::Point_2;
 
 IPoint ip(Vec2 v) { return IPoint(v.x, v.y); }
 
-CGAL::Orientation orient(Vec2 a, Vec2 b, Vec2 c) { return CGAL::orientation(ip(a), ip(b), ip(c)); }
 
 bool lex_less(Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 
 /// p on the closed segment [a, b] (exact).
 bool on_segment(Vec2 p, Vec2 a, Vec2 b) {
-  return orient(a, b, p) == CGAL::COLLINEAR &&
+  return exact_orientation(a, b, p) == CGAL::COLLINEAR &&
          CGAL::collinear_are_ordered_along_line(ip(a), ip(p), ip(b));
 }
 
@@ -36,8 +36,8 @@ bool on_segment(Vec2 p, Vec2 a, Vec2 b) {
 enum class Meet { kNone, kProperCrossing, kOverlap, kVertexOnEdge, kSharedVertex };
 
 Meet classify(Vec2 p0, Vec2 p1, Vec2 q0, Vec2 q1) {
-  const auto o1 = orient(p0, p1, q0), o2 = orient(p0, p1, q1);
-  const auto o3 = orient(q0, q1, p0), o4 = orient(q0, q1, p1);
+  const auto o1 = exact_orientation(p0, p1, q0), o2 = exact_orientation(p0, p1, q1);
+  const auto o3 = exact_orientation(q0, q1, p0), o4 = exact_orientation(q0, q1, p1);
   if (o1 == CGAL::COLLINEAR && o2 == CGAL::COLLINEAR) {
     // Collinear: compare the intervals in lexicographic order (monotone along the line).
     const Vec2 pmin = lex_less(p0, p1) ? p0 : p1, pmax = lex_less(p0, p1) ? p1 : p0;
@@ -155,7 +155,7 @@ CheckedRing check_ring(const Ring& raw, const std::string& path, const std::stri
   }
   const Ring& r = ring.vertices;
   const bool all_collinear = std::all_of(r.begin(), r.end(), [&](Vec2 v) {
-    return orient(r[0], r[1], v) == CGAL::COLLINEAR;
+    return exact_orientation(r[0], r[1], v) == CGAL::COLLINEAR;
   });
   if (all_collinear) throw InputError(label, path, "zero area: all vertices are collinear");
   return ring;
@@ -194,7 +194,7 @@ ContactReport find_contacts(const std::vector<CheckedRing>& rings, const std::st
       if (next || prev) {
         // Adjacent edges share one vertex; they may only meet elsewhere by folding back.
         const Vec2 shared = next ? p1 : p0, other_s = next ? p0 : p1, other_t = next ? q1 : q0;
-        const bool fold = orient(other_s, shared, other_t) == CGAL::COLLINEAR &&
+        const bool fold = exact_orientation(other_s, shared, other_t) == CGAL::COLLINEAR &&
                           CGAL::angle(ip(other_s), ip(shared), ip(other_t)) == CGAL::ACUTE;
         if (fold) hits.push_back({s.ring, s.edge, t.ring, t.edge, Meet::kOverlap});
         return;
@@ -280,7 +280,7 @@ Side locate(Vec2 p, const Ring& ring) {
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 a = ring[i], b = ring[(i + 1) % n];
     if ((a.y > p.y) == (b.y > p.y)) continue;
-    const auto o = orient(a, b, p);
+    const auto o = exact_orientation(a, b, p);
     // p is left of an upward edge ⇔ the ray to +x crosses it.
     if ((b.y > a.y) ? o == CGAL::LEFT_TURN : o == CGAL::RIGHT_TURN) inside = !inside;
   }
@@ -298,7 +298,7 @@ void drop_collinear_vertices(std::vector<Ring>& all) {
       for (std::size_t i = 0; i < r.size() && r.size() > 3; ++i) {
         const std::size_t n = r.size();
         const Vec2 a = r[(i + n - 1) % n], v = r[i], b = r[(i + 1) % n];
-        if (uses[{v.x, v.y}] == 1 && orient(a, v, b) == CGAL::COLLINEAR &&
+        if (uses[{v.x, v.y}] == 1 && exact_orientation(a, v, b) == CGAL::COLLINEAR &&
             CGAL::collinear_are_strictly_ordered_along_line(ip(a), ip(v), ip(b))) {
           r.erase(r.begin() + static_cast<std::ptrdiff_t>(i));
           changed = true;
