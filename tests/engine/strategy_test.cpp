@@ -336,7 +336,17 @@ TEST(OrientationStrategy, HeadingTowardASingleFrontierSegment) {
       const Command c = OrientationDisCoverage(params).command(view, 0);
       EXPECT_NEAR(c.heading, kPi / 2, 1e-8) << "start " << start;
       expect_near(c.velocity_direction, {0, 1}, 1e-8);
-      EXPECT_GT(c.H, 0.0);
+      // H_orient(δ*) (4.39) against a midpoint rule with 10⁵ points on the segment
+      // q = (x, 5): α = atan2(2, x − 5) − π/2, d = |q − p|.
+      double brute = 0.0;
+      const int n = 100000;
+      for (int k = 0; k < n; ++k) {
+        const double x = 4.5 + (k + 0.5) / n;
+        const double a = std::atan2(2.0, x - 5.0) - kPi / 2;
+        const double d2 = (x - 5.0) * (x - 5.0) + 4.0;
+        brute += std::exp(-a * a / (2 * 0.5 * 0.5) - d2 / (2 * 2.0 * 2.0)) / n;
+      }
+      EXPECT_NEAR(c.H, brute, 1e-9 * brute);
       // The target is the free r̄-range along δ*: p + 0.5·(0, 1).
       expect_near(c.target, {5, 3.5}, 1e-7);
     }

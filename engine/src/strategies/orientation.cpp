@@ -200,24 +200,12 @@ Command OrientationDisCoverage::do_command(const WorldView& view, std::size_t i)
   c.velocity_direction = u;
   c.gradient_norm = std::abs(objective.derivative(delta0));
 
-  // H_orient,i(δ*) by the adaptive line integral over s̃_i (4.39)/(4.49).
-  const MapIndices& indices = view.indices();
-  const double inv_two_sigma_sq = 1.0 / (2.0 * parameters_.sigma * parameters_.sigma);
-  const double inv_two_theta_sq = 1.0 / (2.0 * parameters_.theta * parameters_.theta);
-  std::optional<GeodesicSource> source;
-  if (!indices.convex()) source.emplace(indices.geodesic(), p);
-  const GeodesicSource* from = source ? &*source : nullptr;
-  std::vector<LineSegment> segments;
-  for (const Segment2& s : polyline_segments(share.pieces)) segments.push_back({s.a, s.b});
-  const auto integrand = [&](Vec2 q) {
-    double d = 0, angle = 0;
-    if (!transform(from, p, q, d, angle)) return 0.0;
-    const double a = wrapped_angle(angle, best);
-    const double phi = parameters_.prior_density ? parameters_.prior_density->value(q) : 1.0;
-    return std::exp(-a * a * inv_two_theta_sq - d * d * inv_two_sigma_sq) * phi;
-  };
-  c.H = line_integral(segments, integrand, parameters_.quadrature).value;
+  // H_orient,i(δ*) (4.39)/(4.49) by the same composite Gauss–Legendre sum that the heading
+  // search maximises: H is then exactly the maximised value, and a right-hand-side
+  // evaluation costs half of what an extra adaptive line integral over s̃_i did.
+  c.H = objective.value(best);
 
+  const MapIndices& indices = view.indices();
   const StarDomain free =
       indices.contracted().domain(p, parameters_.integration_range, parameters_.epsilon);
   const double ahead = rho(free, best);  // +∞ only exactly along a tangent window
