@@ -218,6 +218,21 @@ BMulti checked_union(const BMulti& a, const BMulti& b) {
     u = union_with_rescaling(base, piece);
     if (consistent_union(base, piece, u)) return u;
   }
+  // Then the piece shrunk by 1 nm, then 0.1 µm: collinear overlapping edges (both operands
+  // clipped to the same tile edge) are the other degenerate input of the overlay. A sliver of
+  // that width along the piece's outline is all that is not added (far below the sagitta).
+  for (const double d : {1e-9, 1e-7}) {
+    BMulti piece;
+    bg::buffer(b, piece, bg::strategy::buffer::distance_symmetric<double>(-d),
+               bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_miter(),
+               bg::strategy::buffer::end_flat(), bg::strategy::buffer::point_square());
+    if (piece.empty() || !bg::is_valid(piece)) continue;
+    u.clear();
+    bg::union_(a, piece, u);
+    if (consistent_union(a, piece, u)) return u;
+    u = union_with_rescaling(a, piece);
+    if (consistent_union(a, piece, u)) return u;
+  }
   throw std::runtime_error("ExploredSet: polygon union failed its consistency check");
 }
 

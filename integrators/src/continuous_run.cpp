@@ -51,15 +51,15 @@ struct EulerStreak {
 
 /// Explicit Euler steps of length h on the frozen model from (t, x) until every robot's path
 /// reaches `path_limit`, `duration` has passed, t_stop, or a separatrix event (falling
-/// crossing of g) fires. A step that would take a robot out of Q_ε or through a wall is
-/// halved (at most 10 times) and otherwise the streak ends.
+/// crossing of g) fires. A robot whose step would leave Q_ε or cross a wall takes the largest
+/// admissible fraction 2^-j (j ≤ 10) of it, or stays.
 EulerStreak euler_streak(const ClosedLoopModel& model, const detail::ExplorationLoop& loop,
                          DynamicsKind dynamics, double t, std::vector<double> x, double h,
                          double duration, double path_limit, double t_stop) {
   EulerStreak s;
   const std::size_t n = static_cast<std::size_t>(model.dimension());
   const std::size_t robots = loop.snapshot().robot_count();
-  std::vector<double> dxdt(n), g(robots), g_before(robots, 1.0), trial(n);
+  std::vector<double> dxdt(n), g(robots), g_before(robots, 1.0);
   std::vector<double> path(robots, 0.0);
   const double t_end = std::min(t + duration, t_stop);
   bool first = true;
@@ -74,24 +74,28 @@ EulerStreak euler_streak(const ClosedLoopModel& model, const detail::Exploration
     }
     first = false;
     g_before = g;
-    double step = std::min(h, t_end - t);
-    bool admissible = false;
+    const double step = std::min(h, t_end - t);
+    // Every robot's block advances by the largest fraction 2^-j (j ≤ 10) of the step that
+    // keeps it in Q_ε without crossing a wall; a robot for which none does stays (contact
+    // with ∂Q_ε, e.g. MinDist steering at a frontier point on a reflex corner).
+    const std::size_t stride = state_stride(dynamics);
     const std::vector<Vec2> from = state_positions(dynamics, x);
-    for (int halvings = 0; halvings <= 10 && !admissible; ++halvings, step *= 0.5) {
-      for (std::size_t k = 0; k < n; ++k) trial[k] = x[k] + step * dxdt[k];
-      const std::vector<Vec2> to = state_positions(dynamics, trial);
-      admissible = true;
-      for (std::size_t i = 0; i < robots && admissible; ++i) {
-        admissible = loop.admissible(from[i], to[i]);
-      }
-      if (admissible) {
-        for (std::size_t i = 0; i < robots; ++i) path[i] += distance(from[i], to[i]);
-        x = trial;
-        t += step;
-        ++s.steps;
+    for (std::size_t i = 0; i < robots; ++i) {
+      double fraction = 1.0;
+      for (int halvings = 0; halvings <= 10; ++halvings, fraction *= 0.5) {
+        const Vec2 to{x[stride * i] + fraction * step * dxdt[stride * i],
+                      x[stride * i + 1] + fraction * step * dxdt[stride * i + 1]};
+        if (loop.admissible(from[i], to)) {
+          for (std::size_t k = stride * i; k < stride * (i + 1); ++k) {
+            x[k] += fraction * step * dxdt[k];
+          }
+          path[i] += distance(from[i], to);
+          break;
+        }
       }
     }
-    if (!admissible) break;
+    t += step;
+    ++s.steps;
     if (*std::max_element(path.begin(), path.end()) >= path_limit) break;
   }
   s.t = t;
@@ -186,10 +190,6 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
         euler_evaluations += e.evaluations;
         loop.trace().solver.euler_steps = euler_steps;
         loop.trace().solver.euler_evaluations = euler_evaluations;
-        if (e.steps == 0 && e.fired_events.empty()) {
-          return finish(RunStatus::kSolverFailure,
-                        "explicit step leaves Q_eps at every length down to min_step/1024");
-        }
         while (static_cast<double>(next_sample) * config.sample_spacing <= e.t) {
           // Samples inside the streak: the end state (the streak spans ≤ one mapping spacing).
           loop.sample(static_cast<double>(next_sample) * config.sample_spacing,

@@ -26,9 +26,18 @@ ExplorationLoop::ExplorationLoop(const RunConfig& config, const MapIndices& indi
       rng_(config.seed) {}
 
 void ExplorationLoop::sense(const std::vector<Vec2>& positions) {
-  for (const Vec2& p : positions) {
+  // A robot that has moved less than mapping_spacing/100 since it last sensed is not sensed
+  // again: its new polygon would differ from the last one by slivers, and unions of nearly
+  // identical polygons are the slowest case of the overlay (a converged coverage run spent
+  // 90 % of its time there). Sensed points along a path are then ≤ 1.01·mapping_spacing apart.
+  const double skip = 0.01 * config_.solver.mapping_spacing;
+  if (last_sensed_.size() != positions.size()) last_sensed_.assign(positions.size(), std::nullopt);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Vec2 p = positions[i];
+    if (last_sensed_[i] && distance(*last_sensed_[i], p) < skip) continue;
     explored_.add(indices_.visibility().limited_visibility_polygon(p, config_.sensing_range,
                                                                    config_.sagitta));
+    last_sensed_[i] = p;
     ++trace_.solver.mapping_updates;
   }
 }

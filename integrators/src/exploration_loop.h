@@ -25,7 +25,8 @@ class ExplorationLoop {
   Trace& trace() { return trace_; }
   const std::vector<double>& headings() const { return headings_; }
 
-  /// S ← S ∪ V*_r(p_i) for every robot (Def. 2.11, sagitta from the config).
+  /// S ← S ∪ V*_r(p_i) for every robot (Def. 2.11, sagitta from the config) that has moved at
+  /// least mapping_spacing/100 since it last sensed (or has never sensed).
   void sense(const std::vector<Vec2>& positions);
   /// New snapshot at `positions` (time t): records fallback/resume switches (a share
   /// becoming empty / non-empty), milestones, updates the stall watch and the headings.
@@ -77,6 +78,7 @@ class ExplorationLoop {
   // Stall watch: the last progress checkpoint.
   double check_t_ = 0.0;
   double check_area_ = 0.0;  ///< explored area (m²) at the checkpoint
+  std::vector<std::optional<Vec2>> last_sensed_;  ///< per robot, where it last sensed
   std::vector<Vec2> check_positions_;
   int check_perturbations_ = 0;
 };

@@ -16,9 +16,8 @@ struct Operands {
   BMulti a, b;
 };
 
-Operands recorded_operands() {
-  std::ifstream in(std::string(DCV_SOURCE_DIR) +
-                   "/tests/data/explored_set/union_of_near_touching_polygons.wkt");
+Operands recorded_operands(const std::string& name = "union_of_near_touching_polygons") {
+  std::ifstream in(std::string(DCV_SOURCE_DIR) + "/tests/data/explored_set/" + name + ".wkt");
   std::string line_a, line_b;
   std::getline(in, line_a);
   std::getline(in, line_b);
@@ -55,6 +54,21 @@ TEST(ExploredSetUnion, CheckedUnionCoversBothOperands) {
   EXPECT_GE(area_u, std::max(area_a, area_b) - 1e-6);
   EXPECT_LE(area_u, area_a + area_b + 1e-6);
   // Regularisation moves vertices by at most ~2e-9 m (1 nm grid) or ~2e-7 m (0.1 µm).
+  EXPECT_LE(farthest_vertex_outside(o.a, u), 3e-7);
+  EXPECT_LE(farthest_vertex_outside(o.b, u), 3e-7);
+}
+
+// A MinDist run: both operands have collinear overlapping edges on the tile edge x = 12 and
+// Boost's union returns 0.18 m² for operands of 5.3 and 5.0 m².
+TEST(ExploredSetUnion, CheckedUnionAlongATileEdge) {
+  const Operands o = recorded_operands("union_along_a_tile_edge");
+  ASSERT_TRUE(bg::is_valid(o.a));
+  ASSERT_TRUE(bg::is_valid(o.b));
+  const BMulti u = checked_union(o.a, o.b);
+  EXPECT_TRUE(bg::is_valid(u));
+  const double area_a = bg::area(o.a), area_b = bg::area(o.b), area_u = bg::area(u);
+  EXPECT_GE(area_u, std::max(area_a, area_b) - 1e-6);
+  EXPECT_LE(area_u, area_a + area_b + 1e-6);
   EXPECT_LE(farthest_vertex_outside(o.a, u), 3e-7);
   EXPECT_LE(farthest_vertex_outside(o.b, u), 3e-7);
 }
