@@ -12,3 +12,4 @@ dcv_add_benchmark(visibility CGAL::CGAL)  # the exact-boolean baseline uses CGAL
 dcv_add_benchmark(quadrature)
 dcv_add_benchmark(explored_set)
 dcv_add_benchmark(frontier_centroid)
+dcv_add_benchmark(closed_loop dcv::integrators)  # one right-hand side of the closed loop
