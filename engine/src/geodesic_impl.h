@@ -39,6 +39,13 @@ struct GeodesicMap::Impl {
     int last;
   };
   Route route(Vec2 p, Vec2 q) const;
+  /// Graph distances from p through the reflex nodes p sees: reach[w] = min over visible u of
+  /// |p − u| + d(u, w), first[w] the u attaining it (−1: unreachable).
+  void reach_from(Vec2 p, std::vector<double>& reach, std::vector<int>& first) const;
+  /// The route to q (not visible from the source) given reach_from(source): last nodes w
+  /// tangent towards q, cheapest first (ties by index); the first one q sees ends the
+  /// search, every later candidate being at least as long. length +∞ if none.
+  Route route_via(const std::vector<double>& reach, const std::vector<int>& first, Vec2 q) const;
 };
 
 }  // namespace dcv

@@ -81,38 +81,38 @@ std::vector<int> GeodesicMap::Impl::node_path(int s, int v) const {
 
 GeodesicMap::Impl::Route GeodesicMap::Impl::route(Vec2 p, Vec2 q) const {
   if (vis.visible(p, q)) return {dcv::distance(p, q), true, -1, -1};
-  const auto from_p = visible_nodes(p);
-  Route best{kInf, false, -1, -1};
-  if (from_p.empty()) return best;
-  // Candidate last nodes w (tangent at w towards q), cheapest first; the first one that
-  // q sees ends the search: every later candidate is at least as long.
-  struct Cand {
-    double length;
-    int first;
-    int last;
-  };
-  std::vector<Cand> cands;
+  std::vector<double> reach;
+  std::vector<int> first;
+  reach_from(p, reach, first);
+  return route_via(reach, first, q);
+}
+
+void GeodesicMap::Impl::reach_from(Vec2 p, std::vector<double>& reach,
+                                   std::vector<int>& first) const {
+  reach.assign(n, kInf);
+  first.assign(n, -1);
+  for (auto [u, du] : visible_nodes(p)) {
+    for (int w = 0; w < n; ++w) {
+      const double l = du + d(u, w);
+      if (l < reach[w]) reach[w] = l, first[w] = u;
+    }
+  }
+}
+
+GeodesicMap::Impl::Route GeodesicMap::Impl::route_via(const std::vector<double>& reach,
+                                                      const std::vector<int>& first,
+                                                      Vec2 q) const {
+  std::vector<std::pair<double, int>> cands;
   cands.reserve(n);
   for (int w = 0; w < n; ++w) {
-    if (!tangent(w, q)) continue;
-    Cand c{kInf, -1, w};
-    for (auto [u, du] : from_p) {
-      const double l = du + d(u, w);
-      if (l < c.length) c.length = l, c.first = u;
-    }
-    if (c.first < 0) continue;
-    c.length += dcv::distance(nodes[w], q);
-    cands.push_back(c);
+    if (first[w] < 0 || !tangent(w, q)) continue;
+    cands.push_back({reach[w] + dcv::distance(nodes[w], q), w});
   }
-  auto later = [](const Cand& a, const Cand& b) { return a.length > b.length; };
-  std::make_heap(cands.begin(), cands.end(), later);
-  while (!cands.empty()) {
-    std::pop_heap(cands.begin(), cands.end(), later);
-    const Cand c = cands.back();
-    cands.pop_back();
-    if (vis.visible(q, nodes[c.last])) return {c.length, false, c.first, c.last};
+  std::sort(cands.begin(), cands.end());
+  for (const auto& [length, w] : cands) {
+    if (vis.visible(q, nodes[w])) return {length, false, first[w], w};
   }
-  return best;
+  return {kInf, false, -1, -1};
 }
 
 GeodesicMap::GeodesicMap(const PolygonMap& map) : impl_(std::make_unique<Impl>(map)) {}
@@ -128,33 +128,15 @@ double GeodesicMap::distance(Vec2 p, Vec2 q) const {
 bool GeodesicMap::visible(Vec2 p, Vec2 q) const { return impl_->vis.visible(p, q); }
 
 GeodesicSource::GeodesicSource(const GeodesicMap& map, Vec2 p) : map_(&map), p_(p) {
-  const GeodesicMap::Impl& m = map.impl();
-  reach_.assign(m.n, kInf);
-  first_.assign(m.n, -1);
-  for (auto [u, du] : m.visible_nodes(p)) {
-    for (int w = 0; w < m.n; ++w) {
-      const double l = du + m.d(u, w);
-      if (l < reach_[w]) reach_[w] = l, first_[w] = u;
-    }
-  }
+  map.impl().reach_from(p, reach_, first_);
 }
 
 GeodesicSource::Start GeodesicSource::path_start(Vec2 q) const {
   const GeodesicMap::Impl& m = map_->impl();
   if (q == p_ || m.vis.visible(p_, q)) return {dcv::distance(p_, q), q};
-  // As Impl::route: last nodes w tangent towards q, cheapest first; the first one that q
-  // sees ends the search.
-  std::vector<std::pair<double, int>> cands;
-  cands.reserve(m.n);
-  for (int w = 0; w < m.n; ++w) {
-    if (first_[w] < 0 || !m.tangent(w, q)) continue;
-    cands.push_back({reach_[w] + dcv::distance(m.nodes[w], q), w});
-  }
-  std::sort(cands.begin(), cands.end());
-  for (const auto& [length, w] : cands) {
-    if (m.vis.visible(q, m.nodes[w])) return {length, m.nodes[first_[w]]};
-  }
-  return {kInf, {}};
+  const GeodesicMap::Impl::Route r = m.route_via(reach_, first_, q);
+  if (r.first < 0) return {kInf, {}};
+  return {r.length, m.nodes[r.first]};
 }
 
 std::vector<Vec2> GeodesicMap::shortest_path(Vec2 p, Vec2 q) const {
