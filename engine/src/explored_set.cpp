@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -173,9 +174,7 @@ bool consistent_union(const BMulti& a, const BMulti& b, const BMulti& u) {
   return area_u >= std::max(area_a, area_b) - slack && area_u <= area_a + area_b + slack &&
          bg::is_valid(u);
 }
-}  // namespace
 
-namespace {
 /// `m` with every vertex rounded to a multiple of `grid` (m), repeated vertices removed and
 /// then simplified by Douglas–Peucker at `grid`: the near-coincident and near-collinear
 /// vertices that defeat Boost.Geometry's overlay are gone, the shape moves by ≤ ~2·grid.
@@ -194,17 +193,24 @@ BMulti regularised(const BMulti& m, double grid) {
   bg::simplify(snapped, out, grid);
   return out;
 }
-}  // namespace
 
-BMulti checked_union(const BMulti& a, const BMulti& b) {
+/// a ∪ b by the plain, then the rescaled, then the swapped union, the first that passes
+/// consistent_union; empty if none does.
+std::optional<BMulti> first_consistent_union(const BMulti& a, const BMulti& b) {
   BMulti u;
   bg::union_(a, b, u);
   if (consistent_union(a, b, u)) return u;
   u = union_with_rescaling(a, b);
   if (consistent_union(a, b, u)) return u;
-  BMulti swapped;
-  bg::union_(b, a, swapped);
-  if (consistent_union(a, b, swapped)) return swapped;
+  u.clear();
+  bg::union_(b, a, u);
+  if (consistent_union(a, b, u)) return u;
+  return std::nullopt;
+}
+}  // namespace
+
+BMulti checked_union(const BMulti& a, const BMulti& b) {
+  if (auto u = first_consistent_union(a, b)) return std::move(*u);
   // Last resort: both operands regularised at 1 nm, then 0.1 µm — far below the sensing
   // arcs' chord tolerance (1 mm), so the explored set is unchanged at any scale that matters.
   // Seen in a four-room run: the tile's U held two polygons meeting at vertices 2e-15 m apart
@@ -212,11 +218,7 @@ BMulti checked_union(const BMulti& a, const BMulti& b) {
   for (const double grid : {1e-9, 1e-7}) {
     const BMulti base = regularised(a, grid), piece = regularised(b, grid);
     if (piece.empty() || !bg::is_valid(piece) || !bg::is_valid(base)) continue;
-    u.clear();
-    bg::union_(base, piece, u);
-    if (consistent_union(base, piece, u)) return u;
-    u = union_with_rescaling(base, piece);
-    if (consistent_union(base, piece, u)) return u;
+    if (auto u = first_consistent_union(base, piece)) return std::move(*u);
   }
   // Then the piece shrunk by 1 nm, then 0.1 µm: collinear overlapping edges (both operands
   // clipped to the same tile edge) are the other degenerate input of the overlay. A sliver of
@@ -227,11 +229,7 @@ BMulti checked_union(const BMulti& a, const BMulti& b) {
                bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_miter(),
                bg::strategy::buffer::end_flat(), bg::strategy::buffer::point_square());
     if (piece.empty() || !bg::is_valid(piece)) continue;
-    u.clear();
-    bg::union_(a, piece, u);
-    if (consistent_union(a, piece, u)) return u;
-    u = union_with_rescaling(a, piece);
-    if (consistent_union(a, piece, u)) return u;
+    if (auto u = first_consistent_union(a, piece)) return std::move(*u);
   }
   throw std::runtime_error("ExploredSet: polygon union failed its consistency check");
 }

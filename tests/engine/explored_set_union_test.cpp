@@ -36,6 +36,19 @@ double farthest_vertex_outside(const BMulti& m, const BMulti& u) {
   return worst;
 }
 
+/// checked_union(a, b) is valid, its area lies in [max(|a|, |b|), |a| + |b|] (to 1e-6 m²)
+/// and it covers every vertex of both operands to 3e-7 m (regularisation moves vertices by at
+/// most ~2e-9 m at the 1 nm grid or ~2e-7 m at 0.1 µm; the shrunk piece by its 1e-9/1e-7).
+void expect_checked_union_covers(const Operands& o) {
+  const BMulti u = checked_union(o.a, o.b);
+  EXPECT_TRUE(bg::is_valid(u));
+  const double area_a = bg::area(o.a), area_b = bg::area(o.b), area_u = bg::area(u);
+  EXPECT_GE(area_u, std::max(area_a, area_b) - 1e-6);
+  EXPECT_LE(area_u, area_a + area_b + 1e-6);
+  EXPECT_LE(farthest_vertex_outside(o.a, u), 3e-7);
+  EXPECT_LE(farthest_vertex_outside(o.b, u), 3e-7);
+}
+
 TEST(ExploredSetUnion, RecordedOperandsDefeatThePlainUnion) {
   const Operands o = recorded_operands();
   ASSERT_TRUE(bg::is_valid(o.a));
@@ -47,15 +60,7 @@ TEST(ExploredSetUnion, RecordedOperandsDefeatThePlainUnion) {
 }
 
 TEST(ExploredSetUnion, CheckedUnionCoversBothOperands) {
-  const Operands o = recorded_operands();
-  const BMulti u = checked_union(o.a, o.b);
-  EXPECT_TRUE(bg::is_valid(u));
-  const double area_a = bg::area(o.a), area_b = bg::area(o.b), area_u = bg::area(u);
-  EXPECT_GE(area_u, std::max(area_a, area_b) - 1e-6);
-  EXPECT_LE(area_u, area_a + area_b + 1e-6);
-  // Regularisation moves vertices by at most ~2e-9 m (1 nm grid) or ~2e-7 m (0.1 µm).
-  EXPECT_LE(farthest_vertex_outside(o.a, u), 3e-7);
-  EXPECT_LE(farthest_vertex_outside(o.b, u), 3e-7);
+  expect_checked_union_covers(recorded_operands());
 }
 
 // A MinDist run: both operands have collinear overlapping edges on the tile edge x = 12 and
@@ -64,13 +69,7 @@ TEST(ExploredSetUnion, CheckedUnionAlongATileEdge) {
   const Operands o = recorded_operands("union_along_a_tile_edge");
   ASSERT_TRUE(bg::is_valid(o.a));
   ASSERT_TRUE(bg::is_valid(o.b));
-  const BMulti u = checked_union(o.a, o.b);
-  EXPECT_TRUE(bg::is_valid(u));
-  const double area_a = bg::area(o.a), area_b = bg::area(o.b), area_u = bg::area(u);
-  EXPECT_GE(area_u, std::max(area_a, area_b) - 1e-6);
-  EXPECT_LE(area_u, area_a + area_b + 1e-6);
-  EXPECT_LE(farthest_vertex_outside(o.a, u), 3e-7);
-  EXPECT_LE(farthest_vertex_outside(o.b, u), 3e-7);
+  expect_checked_union_covers(o);
 }
 
 }  // namespace
