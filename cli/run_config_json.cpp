@@ -36,6 +36,12 @@ class ObjectReader {
       out = v->get<double>();
     }
   }
+  void integer(const std::string& key, int& out) {
+    if (const auto* v = get(key)) {
+      if (!v->is_number_integer()) throw InputError(where_, path(key), "must be an integer");
+      out = v->get<int>();
+    }
+  }
   void string(const std::string& key, std::string& out) {
     if (const auto* v = get(key)) {
       if (!v->is_string()) throw InputError(where_, path(key), "must be a string");
@@ -128,12 +134,7 @@ void apply_config_json(const nlohmann::json& j, RunConfig& c, const std::string&
     ObjectReader s(*v, where, "quadrature");
     s.number("relative_tolerance", c.quadrature.relative_tolerance);
     s.number("absolute_tolerance", c.quadrature.absolute_tolerance);
-    if (const auto* n = s.get("max_evaluations")) {
-      if (!n->is_number_integer()) {
-        throw InputError(where, "quadrature.max_evaluations", "must be an integer");
-      }
-      c.quadrature.max_evaluations = n->get<int>();
-    }
+    s.integer("max_evaluations", c.quadrature.max_evaluations);
     s.reject_unknown();
   }
   if (const auto* v = r.get("unicycle")) {

@@ -156,13 +156,6 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     auto model = model_of_snapshot();
     SegmentedSystem system(model->dimension());
     system.use(model.get());
-    // After a mapping update at (t, p): headings, snapshot, model of the new snapshot.
-    const auto rebuild = [&](double at, const std::vector<Vec2>& positions) {
-      if (dynamics == DynamicsKind::kUnicycle) loop.set_headings(state_headings(dynamics, x));
-      loop.rebuild(at, positions);
-      model = model_of_snapshot();
-      system.use(model.get());
-    };
     CvodeOptions options;
     options.relative_tolerance = config.solver.relative_tolerance;
     options.absolute_tolerance = config.solver.absolute_tolerance;
@@ -172,9 +165,27 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     // Start each segment at max_step; the error test shrinks it where needed.
     options.initial_step = config.solver.max_step;
     CvodeIntegrator integrator(system, t, x, options);
+    // The end of a segment at t_end with the state x: the mapping update at the robots'
+    // positions, the seeded perturbation of the robots whose separatrix event fired, the
+    // headings, the new snapshot and its model, and CVODE restarted with `initial_step`.
+    const auto end_segment = [&](double t_end, const std::vector<int>& fired,
+                                 double initial_step) {
+      std::vector<Vec2> p = state_positions(dynamics, x);
+      loop.sense(p);
+      for (const int i : fired) {
+        const auto k = static_cast<std::size_t>(i);
+        p[k] = loop.perturb(t_end, k, p[k]);
+      }
+      set_state_positions(dynamics, p, x);
+      t = t_end;
+      if (dynamics == DynamicsKind::kUnicycle) loop.set_headings(state_headings(dynamics, x));
+      loop.rebuild(t, p);
+      model = model_of_snapshot();
+      system.use(model.get());
+      integrator.reinitialise(t, x, initial_step);
+    };
     const double min_step = config.solver.min_step;
     bool euler_mode = false;  // the last CVODE step fell below min_step
-    long euler_steps = 0, euler_evaluations = 0;
     while (true) {
       if (loop.explored()) return finish(RunStatus::kExplored, "explored fraction reached the target");
       if (loop.stalled(t)) {
@@ -186,10 +197,8 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
         EulerStreak e = euler_streak(*model, loop, dynamics, t, x, min_step,
                                      config.solver.max_step, config.solver.mapping_spacing,
                                      config.t_max);
-        euler_steps += e.steps;
-        euler_evaluations += e.evaluations;
-        loop.trace().solver.euler_steps = euler_steps;
-        loop.trace().solver.euler_evaluations = euler_evaluations;
+        loop.trace().solver.euler_steps += e.steps;
+        loop.trace().solver.euler_evaluations += e.evaluations;
         while (static_cast<double>(next_sample) * config.sample_spacing <= e.t) {
           // Samples inside the streak: the end state (the streak spans ≤ one mapping spacing).
           loop.sample(static_cast<double>(next_sample) * config.sample_spacing,
@@ -197,16 +206,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
           ++next_sample;
         }
         x = std::move(e.x);
-        std::vector<Vec2> p = state_positions(dynamics, x);
-        loop.sense(p);
-        for (const int i : e.fired_events) {
-          p[static_cast<std::size_t>(i)] = loop.perturb(e.t, static_cast<std::size_t>(i),
-                                                        p[static_cast<std::size_t>(i)]);
-        }
-        set_state_positions(dynamics, p, x);
-        t = e.t;
-        rebuild(t, p);
-        integrator.reinitialise(t, x, 2.0 * min_step);
+        end_segment(e.t, e.fired_events, 2.0 * min_step);
         euler_mode = false;
         continue;
       }
@@ -249,21 +249,11 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
         loop.sense(state_positions(dynamics, integrator.interpolate(tk)));
       }
       x = integrator.state();
-      std::vector<Vec2> p = state_positions(dynamics, x);
-      loop.sense(p);
-      if (r.status == StepStatus::kEvent) {
-        for (const int i : r.fired_events) {
-          p[static_cast<std::size_t>(i)] = loop.perturb(t1, static_cast<std::size_t>(i),
-                                                        p[static_cast<std::size_t>(i)]);
-        }
-        set_state_positions(dynamics, p, x);
-      }
-      t = t1;
-      rebuild(t, p);
       // The next segment starts at twice the step just taken (the error test shrinks it
       // where needed), which saves the rejections of a restart at max_step.
       euler_mode = h_taken < min_step;
-      integrator.reinitialise(t, x, std::clamp(2.0 * h_taken, min_step, config.solver.max_step));
+      end_segment(t1, r.status == StepStatus::kEvent ? r.fired_events : std::vector<int>{},
+                  std::clamp(2.0 * h_taken, min_step, config.solver.max_step));
     }
   } catch (const std::exception& e) {
     return finish(RunStatus::kSolverFailure, e.what());
