@@ -9,7 +9,10 @@ function(dcv_add_test_suite name)
     DCV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DCV_CLI_PATH="$<TARGET_FILE:discoverage>")
   dcv_target_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # ctest names carry the module: `maps.Ring.ShoelaceAreaSignFollowsOrientation`, so that
+  # `ctest -R 'maps|cli'` selects suites.
+  string(REGEX REPLACE "^dcv_(.*)_tests$" "\\1." prefix ${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX ${prefix})
 endfunction()
 
 dcv_add_test_suite(dcv_maps_tests
@@ -17,6 +20,8 @@ dcv_add_test_suite(dcv_maps_tests
     maps/ring_test.cpp
     maps/map_io_test.cpp
     maps/grid_import_test.cpp
+    maps/json_input_test.cpp
+    maps/map_limits_test.cpp
   LIBS dcv::maps)
 
 dcv_add_test_suite(dcv_engine_tests

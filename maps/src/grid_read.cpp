@@ -14,6 +14,7 @@
 
 #include "dcv/maps/grid_import.h"
 #include "dcv/maps/input_error.h"
+#include "grid_checks.h"
 
 namespace dcv {
 namespace {
@@ -42,6 +43,12 @@ bool parse_double(const std::string& text, double* out) {
   if (*b == '+') ++b;
   const auto res = std::from_chars(b, t.data() + t.size(), *out);
   return res.ec == std::errc() && res.ptr == t.data() + t.size() && std::isfinite(*out);
+}
+
+std::string detail_number(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
 }
 
 void check_resolution(double resolution, const std::string& label, const std::string& where) {
@@ -87,6 +94,30 @@ std::map<std::string, YamlEntry> parse_yaml_subset(const std::string& text, cons
 
 }  // namespace
 
+void check_grid_size(long width, long height, double resolution, Vec2 origin,
+                     const std::string& label, const std::string& where) {
+  if (width <= 0 || height <= 0 || width > kMaxGridSide || height > kMaxGridSide ||
+      static_cast<std::int64_t>(width) * height > kMaxGridCells) {
+    throw InputError(label, where,
+                     "grid of " + std::to_string(width) + " x " + std::to_string(height) +
+                         " cells: a grid must have 1 to " + std::to_string(kMaxGridSide) +
+                         " cells per side and at most " + std::to_string(kMaxGridCells) +
+                         " cells");
+  }
+  check_resolution(resolution, label, where);
+  const double x1 = origin.x + static_cast<double>(width) * resolution;
+  const double y1 = origin.y + static_cast<double>(height) * resolution;
+  for (const double c : {origin.x, origin.y, x1, y1}) {
+    if (!(std::abs(c) <= kMaxCoordinate)) {
+      throw InputError(label, where,
+                       std::to_string(width) + " x " + std::to_string(height) + " cells of " +
+                           detail_number(resolution) + " m from (" + detail_number(origin.x) +
+                           ", " + detail_number(origin.y) +
+                           ") reach beyond the supported coordinate range |x|, |y| <= 1e6 m");
+    }
+  }
+}
+
 OccupancyGrid parse_pgm(const std::string& bytes, const std::string& label, double resolution,
                         Vec2 origin, double occupied_thresh, double free_thresh, bool negate) {
   check_resolution(resolution, label, "resolution");
@@ -118,10 +149,25 @@ OccupancyGrid parse_pgm(const std::string& bytes, const std::string& label, doub
   const bool binary = bytes[1] == '5';
   pos = 2;
   const long width = read_int("width"), height = read_int("height"), maxval = read_int("maxval");
-  if (width <= 0 || height <= 0 || width > 100000 || height > 100000) {
-    throw InputError(label, "PGM header", "image size must be between 1 and 100000 pixels per side");
-  }
+  check_grid_size(width, height, resolution, origin, label, "PGM header");
   if (maxval <= 0 || maxval > 65535) throw InputError(label, "PGM header", "maxval must be in 1..65535");
+  // Refuse an image whose data cannot hold width × height pixels before allocating them.
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const std::size_t sample_size = maxval < 256 ? 1 : 2;
+  const std::size_t data_start = binary ? pos + 1 : pos;
+  const std::size_t available = bytes.size() > data_start ? bytes.size() - data_start : 0;
+  if (binary && available < pixels * sample_size) {
+    const std::size_t n = available / sample_size;  // the first missing pixel
+    throw InputError(label,
+                     "pixel (row " + std::to_string(n / static_cast<std::size_t>(width)) +
+                         ", column " + std::to_string(n % static_cast<std::size_t>(width)) + ")",
+                     "image data ends early (expected " + std::to_string(pixels) + " pixels)");
+  }
+  if (!binary && available + 1 < 2 * pixels) {  // a digit per pixel, a separator between
+    throw InputError(label, "PGM header",
+                     "image data ends early (" + std::to_string(available) +
+                         " bytes cannot hold " + std::to_string(pixels) + " pixels)");
+  }
   OccupancyGrid grid;
   grid.width = static_cast<int>(width);
   grid.height = static_cast<int>(height);
@@ -130,31 +176,31 @@ OccupancyGrid parse_pgm(const std::string& bytes, const std::string& label, doub
   grid.label = label;
   grid.cells.resize(static_cast<std::size_t>(width * height));
   if (binary) ++pos;  // exactly one whitespace byte after maxval
-  const int sample_bytes = maxval < 256 ? 1 : 2;
   for (long row = 0; row < height; ++row) {
     for (long col = 0; col < width; ++col) {
-      const std::string where =
-          "pixel (row " + std::to_string(row) + ", column " + std::to_string(col) + ")";
+      const auto where = [&] {
+        return "pixel (row " + std::to_string(row) + ", column " + std::to_string(col) + ")";
+      };
       long v = 0;
       if (binary) {
-        if (pos + sample_bytes > bytes.size()) {
-          throw InputError(label, where, "image data ends early (expected " +
+        if (pos + sample_size > bytes.size()) {
+          throw InputError(label, where(), "image data ends early (expected " +
                                              std::to_string(width * height) + " pixels)");
         }
         v = static_cast<unsigned char>(bytes[pos]);
-        if (sample_bytes == 2) v = v * 256 + static_cast<unsigned char>(bytes[pos + 1]);
-        pos += sample_bytes;
+        if (sample_size == 2) v = v * 256 + static_cast<unsigned char>(bytes[pos + 1]);
+        pos += sample_size;
       } else {
         skip_space_and_comments();
         if (pos >= bytes.size()) {
-          throw InputError(label, where, "image data ends early (expected " +
+          throw InputError(label, where(), "image data ends early (expected " +
                                              std::to_string(width * height) + " pixels)");
         }
         const auto res = std::from_chars(bytes.data() + pos, bytes.data() + bytes.size(), v);
-        if (res.ec != std::errc()) throw InputError(label, where, "expected a pixel value");
+        if (res.ec != std::errc()) throw InputError(label, where(), "expected a pixel value");
         pos = static_cast<std::size_t>(res.ptr - bytes.data());
       }
-      if (v > maxval) throw InputError(label, where, "pixel value exceeds maxval");
+      if (v > maxval) throw InputError(label, where(), "pixel value exceeds maxval");
       // map_server: p = (255 − v)/255 (occupancy probability), or v/255 when negated.
       const double p = negate ? static_cast<double>(v) / static_cast<double>(maxval)
                               : static_cast<double>(maxval - v) / static_cast<double>(maxval);
@@ -168,9 +214,9 @@ OccupancyGrid parse_pgm(const std::string& bytes, const std::string& label, doub
   return grid;
 }
 
-OccupancyGrid read_ros_map(const std::filesystem::path& yaml_file) {
-  const std::string label = yaml_file.string();
-  const auto entries = parse_yaml_subset(read_file(yaml_file), label);
+RosMapYaml parse_ros_yaml(const std::string& text, const std::string& label,
+                          std::vector<std::string>* notes) {
+  const auto entries = parse_yaml_subset(text, label);
   auto get = [&](const std::string& key) -> const YamlEntry* {
     const auto it = entries.find(key);
     return it == entries.end() ? nullptr : &it->second;
@@ -184,27 +230,35 @@ OccupancyGrid read_ros_map(const std::filesystem::path& yaml_file) {
     }
     return v;
   };
-  for (const auto& [key, entry] : entries) {
-    static const char* known[] = {"image", "resolution", "origin", "occupied_thresh",
-                                  "free_thresh", "negate", "mode"};
-    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) ==
-        std::end(known)) {
-      throw InputError(label, line_at(entry.line),
-                       key + ": unknown key (known: image, resolution, origin, occupied_thresh, "
-                             "free_thresh, negate, mode)");
+  if (notes) {
+    // Sorted by line, as they appear in the file.
+    std::vector<std::pair<int, std::string>> unknown;
+    for (const auto& [key, entry] : entries) {
+      static const char* known[] = {"image", "resolution", "origin", "occupied_thresh",
+                                    "free_thresh", "negate", "mode"};
+      if (std::find_if(std::begin(known), std::end(known),
+                       [&](const char* k) { return key == k; }) == std::end(known)) {
+        unknown.emplace_back(entry.line, key);
+      }
+    }
+    std::sort(unknown.begin(), unknown.end());
+    for (const auto& [line, key] : unknown) {
+      notes->push_back(line_at(line) + ": " + key + ": unknown key ignored");
     }
   }
+  RosMapYaml y;
   const YamlEntry* image = get("image");
   if (!image || image->value.empty()) throw InputError(label, "image", "required key missing");
+  y.image = image->value;
   const YamlEntry* res = get("resolution");
   if (!res) throw InputError(label, "resolution", "required key missing");
-  const double resolution = number("resolution", 0.0);
-  check_resolution(resolution, label, line_at(res->line));
-  Vec2 origin{};
+  y.resolution = number("resolution", 0.0);
+  check_resolution(y.resolution, label, line_at(res->line));
   if (const YamlEntry* o = get("origin")) {
+    const std::string where = line_at(o->line);
     const std::string v = o->value;
     if (v.size() < 2 || v.front() != '[' || v.back() != ']') {
-      throw InputError(label, line_at(o->line), "origin: expected [x, y, yaw]");
+      throw InputError(label, where, "origin: expected [x, y, yaw]");
     }
     std::vector<double> xs;
     std::istringstream parts(v.substr(1, v.size() - 2));
@@ -212,29 +266,32 @@ OccupancyGrid read_ros_map(const std::filesystem::path& yaml_file) {
     while (std::getline(parts, part, ',')) {
       double d = 0;
       if (!parse_double(part, &d)) {
-        throw InputError(label, line_at(o->line), "origin: expected [x, y, yaw] of numbers");
+        throw InputError(label, where, "origin: expected [x, y, yaw] of numbers");
       }
       xs.push_back(d);
     }
-    if (xs.size() != 3) throw InputError(label, line_at(o->line), "origin: expected [x, y, yaw]");
+    if (xs.size() != 3) throw InputError(label, where, "origin: expected [x, y, yaw]");
     if (xs[2] != 0.0) {
-      throw InputError(label, line_at(o->line),
+      throw InputError(label, where,
                        "origin: a rotated map (yaw != 0) is not supported; rotate the image instead");
     }
-    origin = {xs[0], xs[1]};
+    y.origin = {xs[0], xs[1]};
+    if (!(std::abs(y.origin.x) <= kMaxCoordinate && std::abs(y.origin.y) <= kMaxCoordinate)) {
+      throw InputError(label, where, "origin: lies outside the supported coordinate range "
+                                     "|x|, |y| <= 1e6 m");
+    }
   }
-  const double occupied = number("occupied_thresh", 0.65);
-  const double free = number("free_thresh", 0.196);
-  if (!(free >= 0.0 && free <= occupied && occupied <= 1.0)) {
+  y.occupied_thresh = number("occupied_thresh", 0.65);
+  y.free_thresh = number("free_thresh", 0.196);
+  if (!(y.free_thresh >= 0.0 && y.free_thresh <= y.occupied_thresh && y.occupied_thresh <= 1.0)) {
     throw InputError(label, "free_thresh",
                      "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
   }
-  bool negate = false;
   if (const YamlEntry* n = get("negate")) {
     if (n->value == "0" || n->value == "false") {
-      negate = false;
+      y.negate = false;
     } else if (n->value == "1" || n->value == "true") {
-      negate = true;
+      y.negate = true;
     } else {
       throw InputError(label, line_at(n->line), "negate: expected 0 or 1");
     }
@@ -245,12 +302,27 @@ OccupancyGrid read_ros_map(const std::filesystem::path& yaml_file) {
                        "mode: only trinary and scale are supported (free cells are p < free_thresh)");
     }
   }
-  std::filesystem::path image_path = image->value;
-  if (image_path.is_relative()) image_path = yaml_file.parent_path() / image_path;
-  OccupancyGrid grid = parse_pgm(read_file(image_path), image_path.string(), resolution, origin,
-                                 occupied, free, negate);
+  return y;
+}
+
+OccupancyGrid parse_ros_map(const std::string& yaml_text, const std::string& label,
+                            const RosImageReader& read_image, std::vector<std::string>* notes) {
+  const RosMapYaml y = parse_ros_yaml(yaml_text, label, notes);
+  const RosImage image = read_image(y.image);
+  OccupancyGrid grid = parse_pgm(image.bytes, image.label, y.resolution, y.origin,
+                                 y.occupied_thresh, y.free_thresh, y.negate);
   grid.label = label;
   return grid;
+}
+
+OccupancyGrid read_ros_map(const std::filesystem::path& yaml_file, std::vector<std::string>* notes) {
+  return parse_ros_map(read_file(yaml_file), yaml_file.string(),
+                       [&](const std::string& image) {
+                         std::filesystem::path path = image;
+                         if (path.is_relative()) path = yaml_file.parent_path() / path;
+                         return RosImage{path.string(), read_file(path)};
+                       },
+                       notes);
 }
 
 OccupancyGrid parse_ascii_grid(const std::string& text, const std::string& label, double resolution) {
@@ -278,6 +350,8 @@ OccupancyGrid parse_ascii_grid(const std::string& text, const std::string& label
   }
   while (!rows.empty() && rows.back().empty()) rows.pop_back();
   if (rows.empty()) throw InputError(label, "", "empty grid");
+  check_grid_size(static_cast<long>(rows[0].size()), static_cast<long>(rows.size()), resolution,
+                  {}, label, "");
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const int w = static_cast<int>(rows[r].size());
     if (width < 0) width = w;

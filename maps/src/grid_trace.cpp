@@ -12,6 +12,7 @@
 #include "dcv/maps/grid_import.h"
 #include "dcv/maps/input_error.h"
 #include "dcv/maps/map_io.h"
+#include "grid_checks.h"
 
 namespace dcv {
 namespace {
@@ -153,6 +154,7 @@ PolygonMap grid_to_map(const OccupancyGrid& grid, const GridImportOptions& optio
       grid.cells.size() != static_cast<std::size_t>(grid.width) * grid.height) {
     throw InputError(file, "", "empty or inconsistent grid");
   }
+  check_grid_size(grid.width, grid.height, grid.resolution, grid.origin, file, "");
   std::vector<int> label;
   const std::vector<long> sizes = label_components(grid, label);
   if (sizes.empty()) throw InputError(file, "", "the grid has no free cell");
@@ -232,7 +234,7 @@ PolygonMap grid_to_map(const OccupancyGrid& grid, const GridImportOptions& optio
 
 PolygonMap import_ros_map(const std::filesystem::path& yaml_file, const GridImportOptions& options,
                           std::vector<std::string>* notes) {
-  return grid_to_map(read_ros_map(yaml_file), options, notes);
+  return grid_to_map(read_ros_map(yaml_file, notes), options, notes);
 }
 
 PolygonMap import_ascii_grid(const std::filesystem::path& file, double resolution,

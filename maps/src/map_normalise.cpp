@@ -10,6 +10,7 @@
 
 #include "dcv/maps/input_error.h"
 #include "dcv/maps/map_io.h"
+#include "dcv/maps/ring.h"
 #include "free_space.h"
 #include "ring_checks.h"
 
@@ -227,10 +228,29 @@ PolygonMap normalise_once(const PolygonMap& raw, const std::string& label,
   return out;
 }
 
-}  // namespace
+/// The measures the engine derives first, |Q| and the squared diagonal of the bounding box,
+/// must be positive finite doubles: within the coordinate range they cannot overflow, but a
+/// map a few hundred orders of magnitude below a metre underflows them to zero.
+void check_measurable(const PolygonMap& map, const std::string& label) {
+  const double area = free_area(map);
+  if (!(std::isfinite(area) && area > 0.0)) {
+    throw InputError(label, "", "the area of the free space is not a positive finite number in "
+                                "double precision (" + detail::format_number(area) +
+                                " m\u00b2); scale the map to metres");
+  }
+  const Bounds b = bounds_of(map.boundary);
+  const double dx = b.x1 - b.x0, dy = b.y1 - b.y0, diagonal2 = dx * dx + dy * dy;
+  if (!(std::isfinite(diagonal2) && diagonal2 > 0.0)) {
+    throw InputError(label, "boundary",
+                     "the squared diagonal of the bounding box is not a positive finite number "
+                     "in double precision (" + detail::format_number(diagonal2) +
+                         " m\u00b2); scale the map to metres");
+  }
+}
 
-PolygonMap normalise_map(const PolygonMap& raw, const std::string& label,
-                         std::vector<std::string>* notes) {
+/// normalise_once until the geometry is a fixed point (see normalise_map).
+PolygonMap settle(const PolygonMap& raw, const std::string& label,
+                  std::vector<std::string>* notes) {
   bool rebuilt = false;
   PolygonMap map = normalise_once(raw, label, notes, &rebuilt);
   // A rebuilt map is checked again until it is a fixed point, so that saving and reloading
@@ -251,6 +271,15 @@ PolygonMap normalise_map(const PolygonMap& raw, const std::string& label,
   if (rebuilt) {
     throw InputError(label, "", "the merged geometry does not settle after rounding to double precision");
   }
+  return map;
+}
+
+}  // namespace
+
+PolygonMap normalise_map(const PolygonMap& raw, const std::string& label,
+                         std::vector<std::string>* notes) {
+  PolygonMap map = settle(raw, label, notes);
+  check_measurable(map, label);
   return map;
 }
 

@@ -113,6 +113,10 @@ std::string format_point(Vec2 p) {
   return s;
 }
 
+bool within_coordinate_range(Vec2 p) {
+  return std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate;
+}
+
 std::string edge_name(const CheckedRing& ring, std::size_t edge) {
   const std::size_t n = ring.vertices.size();
   return std::to_string(ring.original_index[edge]) + "\u2013" +
@@ -124,6 +128,9 @@ CheckedRing check_ring(const Ring& raw, const std::string& path, const std::stri
   for (std::size_t i = 0; i < raw.size(); ++i) {
     if (!std::isfinite(raw[i].x) || !std::isfinite(raw[i].y)) {
       throw InputError(label, vertex_path(path, i), "coordinate is not a finite number");
+    }
+    if (!within_coordinate_range(raw[i])) {
+      throw InputError(label, vertex_path(path, i), format_point(raw[i]) + " " + kOutOfRange);
     }
   }
   CheckedRing ring;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dcv/maps/map_limits.h"
 #include "dcv/maps/polygon_map.h"
 
 namespace dcv::detail {
@@ -19,9 +20,14 @@ struct CheckedRing {
   std::vector<std::size_t> original_index;
 };
 
-/// Checks every coordinate is finite, drops repeated consecutive vertices (one note each),
-/// and refuses rings with fewer than 3 distinct vertices or with all vertices collinear
-/// (zero area). Throws InputError(label, path[...], fault).
+/// The fault named when a vertex or start point lies outside |x|, |y| ≤ kMaxCoordinate.
+inline constexpr const char* kOutOfRange =
+    "lies outside the supported coordinate range |x|, |y| <= 1e6 m";
+bool within_coordinate_range(Vec2 p);
+
+/// Checks every coordinate is finite and within the coordinate range (map_limits.h),
+/// drops repeated consecutive vertices (one note each), and refuses rings with fewer than
+/// 3 distinct vertices or with all vertices collinear (zero area). Throws InputError(label, path[...], fault).
 CheckedRing check_ring(const Ring& raw, const std::string& path, const std::string& label,
                        std::vector<std::string>* notes);
 

@@ -14,6 +14,8 @@
 namespace dcv {
 namespace {
 
+const std::filesystem::path kGridData = std::filesystem::path(DCV_SOURCE_DIR) / "tests" / "data" / "grids";
+
 std::size_t total_vertices(const PolygonMap& m) {
   std::size_t n = m.boundary.size();
   for (const Ring& o : m.obstacles) n += o.size();
@@ -248,6 +250,48 @@ TEST(GridImport, RosErrorsNameTheLine) {
   EXPECT_THROW(parse_pgm("P5 5 4 255\n\x01\x02", "short.pgm", 1.0, {}, 0.65, 0.196, false), InputError);
   EXPECT_THROW(parse_pgm("P6 5 4 255\n", "color.ppm", 1.0, {}, 0.65, 0.196, false), InputError);
   std::filesystem::remove_all(dir);
+}
+
+TEST(GridImport, RosKeysBeyondTheSevenAreIgnoredWithANote) {
+  // nav2's maps carry map_type; map_server ignores keys it does not use, and so do we.
+  const std::filesystem::path yaml = kGridData / "room_map_type.yaml";
+  std::vector<std::string> notes;
+  const PolygonMap m = import_ros_map(yaml, {}, &notes);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0], "line 9: map_type: unknown key ignored");
+  // 8 × 6 interior cells, a 2 × 2 pillar; the 205 pixel is free with free_thresh 0.25.
+  EXPECT_NEAR(free_area(m), 44 * 0.05 * 0.05, 1e-12);
+  ASSERT_EQ(m.obstacles.size(), 1u);
+  const RosMapYaml y = parse_ros_yaml("image: a.pgm\nresolution: 1\nfoo: [1, 2]\nbar: x\n", "k.yaml");
+  EXPECT_EQ(y.image, "a.pgm");  // no notes wanted: none collected, nothing thrown
+}
+
+TEST(GridImport, RosYamlLimits) {
+  auto error_of = [](const std::string& yaml) {
+    try {
+      parse_ros_yaml(yaml, "l.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error_of("image: a.pgm\nresolution: 1e999\n"),
+            "l.yaml: line 2: resolution: expected a number, got \"1e999\"");
+  EXPECT_EQ(error_of("image: a.pgm\nresolution: nan\n"),
+            "l.yaml: line 2: resolution: expected a number, got \"nan\"");
+  EXPECT_EQ(error_of("image: a.pgm\nresolution: -0.05\n"),
+            "l.yaml: line 2: resolution must be a positive number of metres per cell");
+  EXPECT_EQ(error_of("image: a.pgm\nresolution: 0.05\norigin: [1e300, 0, 0]\n"),
+            "l.yaml: line 3: origin: lies outside the supported coordinate range |x|, |y| <= 1e6 m");
+  EXPECT_EQ(error_of("image: a.pgm\nresolution: 0.05\norigin: [inf, 0, 0]\n"),
+            "l.yaml: line 3: origin: expected [x, y, yaw] of numbers");
+  // The image is read through the same reader as a file would be, from memory here.
+  const OccupancyGrid g = parse_ros_map(
+      "image: mem.pgm\nresolution: 0.5\n", "mem.yaml",
+      [](const std::string& image) { return RosImage{image, "P2 2 1 255\n254 0\n"}; });
+  EXPECT_EQ(g.width, 2);
+  EXPECT_EQ(g.at(0, 0), GridCell::kFree);
+  EXPECT_EQ(g.at(1, 0), GridCell::kOccupied);
 }
 
 }  // namespace

@@ -248,7 +248,11 @@ INSTANTIATE_TEST_SUITE_P(
         CorpusCase{"start_outside.json", false, "start[1]: (5, 1) lies outside the boundary"},
         CorpusCase{"start_in_obstacle.json", false, "start[1]: (1.5, 1.5) lies inside obstacles[0]"},
         CorpusCase{"start_on_wall.json", false, "start[0]: (2, 1.5) lies on the wall of obstacles[0]"},
-        CorpusCase{"unknown_key.json", false, "robots: unknown key"}),
+        CorpusCase{"unknown_key.json", false, "robots: unknown key"},
+        CorpusCase{"nested_too_deep.json", false, "JSON nested deeper than 64 levels (line 1, column 105)"},
+        CorpusCase{"coordinate_out_of_range.json", false,
+                   "boundary[1]: (1e+308, 0) lies outside the supported coordinate range"},
+        CorpusCase{"too_small.json", false, "the area of the free space is not a positive finite number"}),
     [](const auto& info) {
       std::string n = info.param.file;
       return n.substr(0, n.find('.'));

@@ -6,9 +6,11 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "dcv/maps/map_limits.h"
 #include "dcv/maps/polygon_map.h"
 
 namespace dcv {
@@ -42,20 +44,52 @@ struct GridImportOptions {
   std::string name;  ///< map name; empty: the file's stem
 };
 
-/// Reads a ROS map_server map: the YAML file (keys image, resolution, origin [x, y, yaw],
-/// occupied_thresh, free_thresh, negate, mode) and the PGM image it names (P5 or P2,
-/// relative to the YAML file). Occupancy p = (maxval − v)/maxval, or v/maxval if negate;
-/// a cell is occupied if p > occupied_thresh, free if p < free_thresh, unknown otherwise.
-/// Throws InputError naming the file and line (YAML) or pixel (PGM).
-OccupancyGrid read_ros_map(const std::filesystem::path& yaml_file);
+/// The keys of a ROS map_server YAML file that the import uses.
+struct RosMapYaml {
+  std::string image;        ///< as written in the file (relative to the YAML file's folder)
+  double resolution = 0.0;  ///< metres per cell, in (0, kMaxCoordinate]
+  Vec2 origin{};            ///< bottom-left corner of the bottom-left pixel, within the range
+  double occupied_thresh = 0.65;
+  double free_thresh = 0.196;
+  bool negate = false;
+};
 
-/// Parses a PGM image (P5 binary or P2 ASCII) into a grid with the given thresholds.
+/// Parses the flat `key: value` YAML of a map_server map (keys image, resolution,
+/// origin [x, y, yaw], occupied_thresh, free_thresh, negate, mode). Any other key is
+/// ignored with one note `line N: KEY: unknown key ignored`, as map_server ignores it.
+/// Throws InputError naming the file and the line.
+RosMapYaml parse_ros_yaml(const std::string& text, const std::string& label,
+                          std::vector<std::string>* notes = nullptr);
+
+/// The image a RosMapYaml names: its bytes and the name used for it in messages.
+struct RosImage {
+  std::string label;
+  std::string bytes;
+};
+/// Supplies the image named by the YAML's `image` value (as written in the file).
+using RosImageReader = std::function<RosImage(const std::string& image)>;
+
+/// A ROS map_server map from its YAML text and the image `read_image` returns: occupancy
+/// p = (maxval − v)/maxval, or v/maxval if negate; a cell is occupied if
+/// p > occupied_thresh, free if p < free_thresh, unknown otherwise. Throws InputError
+/// naming the file and line (YAML) or pixel (PGM).
+OccupancyGrid parse_ros_map(const std::string& yaml_text, const std::string& label,
+                            const RosImageReader& read_image,
+                            std::vector<std::string>* notes = nullptr);
+
+/// parse_ros_map on a YAML file, the image (P5 or P2 PGM) read relative to its folder.
+OccupancyGrid read_ros_map(const std::filesystem::path& yaml_file,
+                           std::vector<std::string>* notes = nullptr);
+
+/// Parses a PGM image (P5 binary or P2 ASCII) into a grid with the given thresholds. The
+/// image must have at most kMaxGridSide pixels per side and kMaxGridCells in all
+/// (map_limits.h), and the grid must stay within the coordinate range.
 OccupancyGrid parse_pgm(const std::string& bytes, const std::string& label, double resolution,
                         Vec2 origin, double occupied_thresh, double free_thresh, bool negate);
 
 /// Parses a plain ASCII grid: '#' obstacle, '.' free, first line = top row, all lines the
 /// same length; the bottom-left corner of the grid is at (0, 0). Throws InputError naming
-/// the line and column of a bad character.
+/// the line and column of a bad character, or the size limit (as parse_pgm) exceeded.
 OccupancyGrid parse_ascii_grid(const std::string& text, const std::string& label, double resolution);
 OccupancyGrid read_ascii_grid(const std::filesystem::path& file, double resolution);
 
