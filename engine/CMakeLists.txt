@@ -30,7 +30,7 @@ add_library(dcv_engine
   src/explored_set.cpp
   src/explored_set_free_space.cpp
   src/explored_set_sensed.cpp
-  src/explored_set_union_fallback.cpp
+  src/explored_set_lattice.cpp
   src/frontier_split.cpp
   # strategies
   src/world_snapshot.cpp
@@ -46,7 +46,9 @@ add_library(dcv::engine ALIAS dcv_engine)
 target_include_directories(dcv_engine
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET GLOBAL polyclipping)
 target_link_libraries(dcv_engine
   PUBLIC dcv::maps
-  PRIVATE CGAL::CGAL Boost::headers Eigen3::Eigen)
+  PRIVATE CGAL::CGAL Boost::headers Eigen3::Eigen PkgConfig::POLYCLIPPING)
 dcv_target_warnings(dcv_engine)

@@ -40,7 +40,7 @@ dcv_add_test_suite(dcv_engine_tests
     engine/contraction_test.cpp
     engine/library_passages_test.cpp
     engine/strategy_test.cpp
-  LIBS dcv::engine)
+  LIBS dcv::engine PkgConfig::POLYCLIPPING Boost::headers)
 
 dcv_add_test_suite(dcv_integrators_tests
   SOURCES
@@ -61,5 +61,39 @@ dcv_add_test_suite(dcv_cli_tests
     cli/cli_test.cpp
     cli/run_config_test.cpp
     cli/run_command_test.cpp
+    cli/hostile_input_test.cpp
   LIBS dcv_cli)
 add_dependencies(dcv_cli_tests discoverage)
+
+# Hostile input (docs/fuzzing.md): one entry point per parser, shared by the seeded mutation
+# test (every build) and the libFuzzer programs (DCV_BUILD_FUZZERS, clang only).
+add_library(dcv_fuzz_targets STATIC fuzz/fuzz_targets.cpp)
+target_link_libraries(dcv_fuzz_targets PUBLIC dcv_cli)
+dcv_target_warnings(dcv_fuzz_targets)
+
+dcv_add_test_suite(dcv_fuzz_tests
+  SOURCES
+    fuzz/mutator.cpp
+    fuzz/mutation_test.cpp
+  LIBS dcv_fuzz_targets)
+
+option(DCV_BUILD_FUZZERS "Build the libFuzzer programs dcv_fuzz_<parser> (clang only)" OFF)
+if(DCV_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DCV_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  # The parsers' libraries carry libFuzzer's coverage instrumentation and the sanitizers;
+  # whatever links them links the sanitizer runtimes.
+  foreach(lib dcv_maps dcv_cli dcv_fuzz_targets)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
+    target_link_options(${lib} INTERFACE ${sanitizers})
+  endforeach()
+  foreach(parser map_json run_config ros_map ascii_grid)
+    add_executable(dcv_fuzz_${parser} fuzz/fuzz_${parser}.cpp)
+    target_link_libraries(dcv_fuzz_${parser} PRIVATE dcv_fuzz_targets)
+    target_compile_options(dcv_fuzz_${parser} PRIVATE -fsanitize=fuzzer ${sanitizers})
+    target_link_options(dcv_fuzz_${parser} PRIVATE -fsanitize=fuzzer)
+    dcv_target_warnings(dcv_fuzz_${parser})
+  endforeach()
+endif()

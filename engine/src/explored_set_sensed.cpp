@@ -20,13 +20,6 @@ Vec2 wall_normal(const WallEdge& w) {
   return {d.y / len, -d.x / len};
 }
 
-BRing to_bring(const std::vector<Vec2>& pts) {
-  BRing ring;
-  ring.reserve(pts.size() + 1);
-  for (Vec2 p : pts) ring.push_back({p.x, p.y});
-  ring.push_back({pts.front().x, pts.front().y});
-  return ring;
-}
 
 }  // namespace
 
@@ -84,7 +77,8 @@ int WallClassifier::wall_of(Vec2 a, Vec2 b) const {
   return -1;
 }
 
-BMulti pushed_polygon(const Ring& sensed, const WallClassifier& walls, double eta) {
+PushedPolygon pushed_polygon(const Ring& sensed, const WallClassifier& walls, double eta,
+                             const Lattice& lattice) {
   const std::size_t n = sensed.size();
   if (n < 3) throw std::invalid_argument("ExploredSet::add: sensed ring has fewer than 3 vertices");
   for (Vec2 v : sensed) {
@@ -95,11 +89,6 @@ BMulti pushed_polygon(const Ring& sensed, const WallClassifier& walls, double et
   if (!(signed_area(sensed) > 0.0)) {
     throw std::invalid_argument(
         "ExploredSet::add: sensed ring must be counter-clockwise with positive area");
-  }
-  BPolygon original;
-  original.outer() = to_bring(sensed);
-  if (std::string why; !bg::is_valid(original, why)) {
-    throw std::invalid_argument("ExploredSet::add: sensed ring is not a simple polygon: " + why);
   }
 
   std::vector<int> wall(n);
@@ -142,29 +131,32 @@ BMulti pushed_polygon(const Ring& sensed, const WallClassifier& walls, double et
       } else if (1.0 + alignment > 0.05) {
         out.push_back(v + (eta / (1.0 + alignment)) * (n_in + n_out));  // reflex: mitre
       } else {
-        out.push_back(v + eta * n_in);  // hairpin: left to the validity fallback below
+        out.push_back(v + eta * n_in);  // hairpin: its loop is resolved by the union below
         out.push_back(v);
         out.push_back(v + eta * n_out);
       }
     }
   }
-  BPolygon pushed;
-  pushed.outer() = to_bring(out);
-  if (bg::is_valid(pushed)) return BMulti{pushed};
-
-  // Fallback (degenerate input, e.g. wall edges shorter than η at a needle): the union of
-  // the sensed polygon and one thin strip per wall edge.
-  BMulti result{original};
+  PushedPolygon result;
+  result.origin = lattice.to_lattice(sensed.front());
+  result.lo = result.hi = out.front();
+  for (Vec2 p : out) {
+    result.lo = {std::min(result.lo.x, p.x), std::min(result.lo.y, p.y)};
+    result.hi = {std::max(result.hi.x, p.x), std::max(result.hi.y, p.y)};
+  }
+  // Subject: the sensed ring and the strips, all counter-clockwise (positive fill); clip: the
+  // pushed ring, whose degenerate loops may wind either way (non-zero fill). Their union.
+  cl::Paths subject{lattice.to_path(sensed, result.origin)};
   for (std::size_t i = 0; i < n; ++i) {
     if (wall[i] < 0) continue;
     const Vec2 a = sensed[i], b = sensed[(i + 1) % n], off = eta * normal(i);
-    BPolygon strip;
-    strip.outer() = to_bring({a, a + off, b + off, b});
-    bg::correct(strip);
-    if (!bg::is_valid(strip)) continue;  // zero-length edge
-    BMulti next;
-    bg::union_(result, strip, next);
-    result = std::move(next);
+    subject.push_back(lattice.to_path({a, a + off, b + off, b}, result.origin));
+  }
+  cl::Clipper clipper;
+  clipper.AddPaths(subject, cl::ptSubject, true);
+  clipper.AddPath(lattice.to_path(out, result.origin), cl::ptClip, true);
+  if (!clipper.Execute(cl::ctUnion, result.paths, cl::pftPositive, cl::pftNonZero)) {
+    throw std::logic_error("ExploredSet::add: Clipper rejected the sensed polygon");
   }
   return result;
 }

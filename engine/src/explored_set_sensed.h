@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "dcv/maps/polygon_map.h"
-#include "explored_set_boost.h"
 #include "explored_set_free_space.h"
+#include "explored_set_lattice.h"
 
 namespace dcv::explored {
 
@@ -31,11 +31,23 @@ class WallClassifier {
   std::vector<std::vector<int>> cells_;
 };
 
-/// The sensed ring as a valid Boost polygon set, its wall edges pushed outward by `eta`
-/// along the wall's normal (a thin strip is added beyond each wall edge; corners of two wall
-/// edges get a bevel at convex and a mitre at reflex turns).
-/// \throws std::invalid_argument if the ring has < 3 vertices, a non-finite coordinate,
-/// non-positive area, or is not simple.
-BMulti pushed_polygon(const Ring& sensed, const WallClassifier& walls, double eta);
+/// A pushed sensed polygon on the lattice, in the frame of `origin` (lattice coordinates
+/// minus origin), with its bounding box in metres.
+struct PushedPolygon {
+  cl::Paths paths;
+  cl::IntPoint origin;
+  Vec2 lo, hi;
+};
+
+/// The sensed ring with its wall edges pushed outward by `eta` along the wall's normal (a
+/// thin strip beyond each wall edge; corners of two wall edges get a bevel at convex and a
+/// mitre at reflex turns), as the union (non-zero fill, Clipper on the lattice) of the pushed
+/// ring, the sensed ring and one strip per wall edge: always a valid polygon set containing
+/// the sensed ring, also where the pushed ring degenerates (wall edges shorter than η at a
+/// needle). A ring that crosses itself contributes its non-zero winding region.
+/// \throws std::invalid_argument if the ring has < 3 vertices, a non-finite coordinate or
+/// non-positive signed area.
+PushedPolygon pushed_polygon(const Ring& sensed, const WallClassifier& walls, double eta,
+                             const Lattice& lattice);
 
 }  // namespace dcv::explored

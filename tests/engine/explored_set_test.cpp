@@ -147,6 +147,16 @@ Ring ray_cast_polygon(const PolygonMap& map, Vec2 p, double r, int rays) {
   return ring;
 }
 
+/// U's vertices are lattice points: every sensed vertex and every new intersection vertex is
+/// rounded by at most √2/2 lattice units, so an area moves by at most that times the boundary
+/// length, and a polyline's length by at most √2 units per vertex.
+double area_rounding_bound(const ExploredSet& s, double boundary_length) {
+  return boundary_length * s.lattice_unit();
+}
+double length_rounding_bound(const ExploredSet& s, int vertices) {
+  return 1.5 * vertices * s.lattice_unit();
+}
+
 // --- closed-form cases -------------------------------------------------------------------
 
 TEST(ExploredSet, EmptySetHasNoFrontierAndZeroArea) {
@@ -167,15 +177,16 @@ TEST(ExploredSet, DiskInsideRoomHasItsPerimeterAsFrontier) {
   s.add(d);
   const double perimeter = 64 * 2 * 2.0 * std::sin(kPi / 64);
   const double area = 32 * 4.0 * std::sin(2 * kPi / 64);
-  EXPECT_NEAR(s.frontier_length(), perimeter, 1e-11);
-  EXPECT_NEAR(total_length(s.frontier()), perimeter, 1e-11);
-  EXPECT_NEAR(s.explored_area(), area, 1e-11);
-  EXPECT_NEAR(s.explored_fraction(), area / 150.0, 1e-12);
+  // 64 vertices plus at most 8 cuts at tile seams.
+  EXPECT_NEAR(s.frontier_length(), perimeter, length_rounding_bound(s, 64 + 8));
+  EXPECT_NEAR(total_length(s.frontier()), s.frontier_length(), 1e-12);
+  EXPECT_NEAR(s.explored_area(), area, area_rounding_bound(s, perimeter));
+  EXPECT_NEAR(s.explored_fraction(), area / 150.0, area_rounding_bound(s, perimeter) / 150.0);
   EXPECT_TRUE(s.is_valid()) << s.validity_diagnostic();
   expect_frontier_off_walls(map, s);
   EXPECT_EQ(s.locate({7.5, 5}), Side::kInside);
   EXPECT_EQ(s.locate({9.6, 5}), Side::kOutside);
-  EXPECT_EQ(s.locate(d[5]), Side::kOnBoundary);  // a vertex of the disk polygon
+  EXPECT_EQ(s.locate(d[0]), Side::kOnBoundary);  // (9.5, 5): a vertex and a lattice point
   EXPECT_EQ(s.locate({-1, 5}), Side::kOutside);
 }
 
@@ -209,15 +220,17 @@ TEST(ExploredSet, HandBuiltVisibilityPolygonsAroundAnObstacle) {
   const PolygonMap map = room_with_obstacle();
   ExploredSet s(map);
   EXPECT_NEAR(s.free_area(), 76.0, 1e-12);
+  // Every sensed polygon below has a boundary shorter than 50 m.
+  const double area_tol = area_rounding_bound(s, 50.0), length_tol = length_rounding_bound(s, 30);
   // From (2, 4): the obstacle's left face is seen; its shadow reaches the two right corners.
   s.add({{0, 0}, {10, 0}, {4, 3}, {4, 5}, {10, 8}, {0, 8}});
-  EXPECT_NEAR(s.explored_area(), 50.0, 1e-9);
-  EXPECT_NEAR(s.frontier_length(), 2 * std::sqrt(45.0), 1e-9);
+  EXPECT_NEAR(s.explored_area(), 50.0, area_tol);
+  EXPECT_NEAR(s.frontier_length(), 2 * std::sqrt(45.0), length_tol);
   expect_frontier_off_walls(map, s);
   // From (8, 4), symmetric: two unseen triangles remain above and below the obstacle.
   s.add({{0, 0}, {10, 0}, {10, 8}, {0, 8}, {6, 5}, {6, 3}});
-  EXPECT_NEAR(s.explored_area(), 75.0, 1e-9);
-  EXPECT_NEAR(s.frontier_length(), 4 * std::sqrt(1.25), 1e-9);
+  EXPECT_NEAR(s.explored_area(), 75.0, area_tol);
+  EXPECT_NEAR(s.frontier_length(), 4 * std::sqrt(1.25), length_tol);
   expect_frontier_off_walls(map, s);
   EXPECT_EQ(s.locate({5, 2.75}), Side::kOutside);
   EXPECT_EQ(s.locate({5, 2.5}), Side::kOnBoundary);  // apex of the unseen triangle
@@ -226,10 +239,10 @@ TEST(ExploredSet, HandBuiltVisibilityPolygonsAroundAnObstacle) {
   EXPECT_EQ(s.locate({5, 4}), Side::kOutside);        // inside the obstacle
   // From (5, 1): the bottom face; from (5, 7): the top face. Then everything is explored.
   s.add({{0, 0}, {10, 0}, {10, 8}, {8.5, 8}, {6, 3}, {4, 3}, {1.5, 8}, {0, 8}});
-  EXPECT_NEAR(s.explored_area(), 75.5, 1e-9);
-  EXPECT_NEAR(s.frontier_length(), 2 * std::sqrt(1.25), 1e-9);
+  EXPECT_NEAR(s.explored_area(), 75.5, area_tol);
+  EXPECT_NEAR(s.frontier_length(), 2 * std::sqrt(1.25), length_tol);
   s.add({{0, 0}, {1.5, 0}, {4, 5}, {6, 5}, {8.5, 0}, {10, 0}, {10, 8}, {0, 8}});
-  EXPECT_NEAR(s.explored_fraction(), 1.0, 1e-9);
+  EXPECT_NEAR(s.explored_fraction(), 1.0, area_tol / 76.0);
   EXPECT_TRUE(s.frontier().empty());
   EXPECT_TRUE(s.is_valid()) << s.validity_diagnostic();
   EXPECT_EQ(s.locate({5, 3}), Side::kOnBoundary);

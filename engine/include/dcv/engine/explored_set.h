@@ -10,13 +10,15 @@
 ///  - S = U ∩ Q, with Q kept in its exact input coordinates. The frontier is ∂U ∩ int(Q),
 ///    cut at the walls and classified with exact predicates (CGAL Epeck) against Q's input
 ///    doubles: an edge of S that lies on a wall is never frontier, and S ⊆ Q by construction.
-///  - U is stored per square tile (double-precision Boost.Geometry polygon sets, each tile
-///    holding U ∩ (tile grown by a small overlap)), so an update only touches the tiles the
-///    new polygon overlaps: its cost does not grow with the number of updates already made.
+///  - U is stored per square tile as polygons on an integer lattice of spacing 2^-k m
+///    (≈ 1.9e-9 m for 3 m tiles), combined by Clipper's integer set operations, which are
+///    robust by construction (a valid result for any input). Each tile holds U ∩ (tile grown
+///    by a small overlap), so an update only touches the tiles the new polygon overlaps: its
+///    cost does not grow with the number of updates already made.
 ///
-/// Tolerances: U is a double-precision polygon set (vertices rounded to double, ~1e-15
-/// relative); near walls S may exceed the sensed polygons by at most η (default ≤ 1e-7 m)
-/// where a wall edge meets an acute obstacle corner. Sensed edges are recognised as wall
+/// Tolerances: vertices of U are lattice points (sensed vertices and new intersection
+/// vertices rounded by ≤ √2/2 · lattice_unit()); near walls S may exceed the sensed polygons
+/// by at most η (default ≤ 1e-7 m) where a wall edge meets an acute obstacle corner. Sensed edges are recognised as wall
 /// pieces when both endpoints lie within η/16 of one wall segment (this absorbs the rounding
 /// of the visibility code's vertices; it is a statement about the input, not about S).
 
@@ -103,6 +105,9 @@ class ExploredSet {
 
   /// η actually used, m.
   double wall_margin() const;
+  /// Spacing of the integer lattice U is stored on, m (a power of two ≤ η/16; vertices of U
+  /// are lattice points, new intersection vertices are rounded to the nearest one).
+  double lattice_unit() const;
   /// Number of successful add() calls.
   std::size_t update_count() const;
   /// Number of tiles (for diagnostics and benchmarks).
