@@ -29,8 +29,19 @@ class Splitter {
   Splitter(std::vector<FrontierShare>& shares, const OwnerFunction& owner, double tolerance)
       : shares_(shares), owner_(owner), tolerance_(tolerance) {}
 
-  std::size_t owner_of(Vec2 p) const {
-    const std::size_t i = owner_(p);
+  /// The owner of p; if p has none, the owner of the first point that has one on the way
+  /// from p to `toward` (at fractions 2^-40, 2^-30, …, 1 of the way).
+  std::size_t owner_of(Vec2 p, Vec2 toward) const {
+    std::size_t i = owner_(p);
+    for (int e = 40; i == kNoOwner && e >= 0; e -= 10) {
+      i = owner_(p + std::ldexp(1.0, -e) * (toward - p));
+    }
+    if (i == kNoOwner) {
+      throw std::logic_error("split_frontier: no point of the frontier segment from (" +
+                             std::to_string(p.x) + ", " + std::to_string(p.y) + ") to (" +
+                             std::to_string(toward.x) + ", " + std::to_string(toward.y) +
+                             ") has an owner");
+    }
     if (i >= shares_.size()) {
       throw std::out_of_range("split_frontier: owner returned robot " + std::to_string(i) +
                               " but robot_count is " + std::to_string(shares_.size()));
@@ -46,7 +57,7 @@ class Splitter {
       std::size_t owner_hi = owner_b;
       while (distance(lo, hi) > tolerance_) {
         const Vec2 mid = 0.5 * (lo + hi);
-        const std::size_t owner_mid = owner_of(mid);
+        const std::size_t owner_mid = owner_of(mid, lo);
         if (owner_mid == owner_a) {
           lo = mid;
         } else {
@@ -85,14 +96,14 @@ std::vector<FrontierShare> split_frontier(const std::vector<Polyline>& frontier,
   for (const Polyline& line : frontier) {
     if (line.size() < 2) continue;
     Vec2 prev = line.front();
-    std::size_t prev_owner = splitter.owner_of(prev);
+    std::size_t prev_owner = splitter.owner_of(prev, line[1]);
     for (std::size_t k = 1; k < line.size(); ++k) {
       const Vec2 a = line[k - 1], b = line[k];
       const double length = distance(a, b);
       const auto samples = static_cast<std::size_t>(std::ceil(length / sample_spacing));
       for (std::size_t s = 1; s <= samples; ++s) {
         const Vec2 p = s == samples ? b : a + (static_cast<double>(s) / static_cast<double>(samples)) * (b - a);
-        const std::size_t p_owner = splitter.owner_of(p);
+        const std::size_t p_owner = splitter.owner_of(p, a);
         splitter.assign(prev, prev_owner, p, p_owner);
         prev = p;
         prev_owner = p_owner;

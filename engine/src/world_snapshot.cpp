@@ -64,7 +64,10 @@ WorldSnapshot::WorldSnapshot(const MapIndices& indices, std::vector<Polyline> fr
     const GeodesicVoronoi partition(indices.geodesic(), positions_);
     shares_ = split_frontier(
         frontier_, n,
-        [&](Vec2 q) { return static_cast<std::size_t>(partition.owner(q)); },
+        [&](Vec2 q) {
+          const int i = partition.owner(q);  // −1: no finite geodesic distance (q ∉ Q)
+          return i < 0 ? kNoOwner : static_cast<std::size_t>(i);
+        },
         options.split_tolerance, options.split_spacing);
   }
   fields_.reserve(n);

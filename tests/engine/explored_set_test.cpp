@@ -406,6 +406,24 @@ TEST(SplitFrontier, ThreeBandsMatchIndependentClipping) {
   EXPECT_TRUE(shares[3].empty());  // robot 3 is unemployed
 }
 
+// A frontier vertex cut exactly at a wall and rounded may lie a few ulps outside Q, where the
+// geodesic Voronoi owner is undefined (seen on the TurtleBot3 map: (1.2000000000000008,
+// 0.14999999994673341)). Such a sample takes the owner of the nearest owned point inward.
+TEST(SplitFrontier, SamplesWithoutOwnerTakeTheOwnerInward) {
+  const std::vector<Polyline> f = {{{0, 0}, {1, 0}, {2, 0}}};
+  const auto owner = [](Vec2 q) {
+    if (q.x <= 0.0 || q.x >= 2.0) return kNoOwner;  // both ends "outside Q"
+    return q.x < 1.5 ? std::size_t{0} : std::size_t{1};
+  };
+  const auto shares = split_frontier(f, 2, owner, 1e-9, 0.25);
+  EXPECT_NEAR(shares[0].length, 1.5, 1e-8);
+  EXPECT_NEAR(shares[1].length, 0.5, 1e-8);
+  EXPECT_EQ(shares[0].pieces.front().front(), (Vec2{0, 0}));  // the ends stay where they were
+  EXPECT_EQ(shares[1].pieces.back().back(), (Vec2{2, 0}));
+  // A segment of which no point has an owner is an internal error, not a silent drop.
+  EXPECT_THROW(split_frontier(f, 2, [](Vec2) { return kNoOwner; }, 1e-9), std::logic_error);
+}
+
 TEST(SplitFrontier, RejectsBadArguments) {
   std::vector<Polyline> f = {{{0, 0}, {1, 0}}};
   EXPECT_THROW(split_frontier(f, 1, [](Vec2) { return std::size_t{0}; }, 0.0), std::invalid_argument);

@@ -126,17 +126,24 @@ struct FrontierShare {
   bool empty() const { return pieces.empty(); }
 };
 
-/// Which robot owns a point (e.g. geodesic Voronoi membership, Def. 2.12).
+/// Which robot owns a point (e.g. geodesic Voronoi membership, Def. 2.12), or kNoOwner for a
+/// point that has none (outside Q: a frontier vertex cut exactly at a wall and rounded to
+/// double may lie a few ulps beyond it).
 using OwnerFunction = std::function<std::size_t(Vec2)>;
+inline constexpr std::size_t kNoOwner = static_cast<std::size_t>(-1);
 
 /// Splits the frontier among `robot_count` robots by `owner`. Each segment is sampled at
 /// spacing ≤ `sample_spacing` (and at its endpoints); wherever two consecutive samples have
 /// different owners the change point is located by bisection to within `tolerance` (m,
 /// along the segment), recursively, so several changes between two samples that differ are
 /// all found. Changes between two samples with the same owner are not detected: choose the
-/// spacing below the smallest Voronoi-cell feature of interest.
+/// spacing below the smallest Voronoi-cell feature of interest. A sample with no owner
+/// (kNoOwner) takes the owner of the nearest point towards the segment's other end that has
+/// one (the segment's interior lies in int(Q); only its rounded ends, or a rounded midpoint
+/// of a segment grazing a wall, can fall outside).
 /// \throws std::invalid_argument on tolerance ≤ 0 or sample_spacing ≤ 0;
-/// std::out_of_range if `owner` returns an index ≥ robot_count.
+/// std::out_of_range if `owner` returns an index ≥ robot_count other than kNoOwner;
+/// std::logic_error if no point of a segment has an owner.
 std::vector<FrontierShare> split_frontier(const std::vector<Polyline>& frontier,
                                           std::size_t robot_count, const OwnerFunction& owner,
                                           double tolerance, double sample_spacing = 0.05);
