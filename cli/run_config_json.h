@@ -6,16 +6,23 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "dcv/integrators/run_config.h"
 
 namespace dcv::cli {
 
-/// Applies the keys of `j` (a JSON object) on top of `config`. `where` names the source
-/// (file name) in messages. Does not call validate().
+/// Applies the keys of `j` (a JSON object) on top of `config`, refusing values beyond the
+/// limits of docs/run-config.md. `where` names the source (file name) in messages. Does not
+/// call validate().
 void apply_config_json(const nlohmann::json& j, RunConfig& config, const std::string& where);
 
-/// Reads a config file (JSON object) on top of the defaults.
+/// A config (JSON text of one object) on top of the defaults; `label` names the source in
+/// messages. The JSON goes through parse_json_input (nesting limit, number overflow), the
+/// values through the limits of docs/run-config.md. Does not call validate().
+RunConfig parse_config_text(std::string_view text, const std::string& label);
+
+/// Reads a config file (JSON object) on top of the defaults: parse_config_text on its bytes.
 RunConfig read_config_file(const std::string& path);
 
 /// Every field, in a stable order (written into traces so that a run can be repeated).

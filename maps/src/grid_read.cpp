@@ -197,7 +197,9 @@ OccupancyGrid parse_pgm(const std::string& bytes, const std::string& label, doub
                                              std::to_string(width * height) + " pixels)");
         }
         const auto res = std::from_chars(bytes.data() + pos, bytes.data() + bytes.size(), v);
-        if (res.ec != std::errc()) throw InputError(label, where(), "expected a pixel value");
+        if (res.ec != std::errc() || v < 0) {
+          throw InputError(label, where(), "expected a pixel value (a non-negative integer)");
+        }
         pos = static_cast<std::size_t>(res.ptr - bytes.data());
       }
       if (v > maxval) throw InputError(label, where(), "pixel value exceeds maxval");

@@ -87,5 +87,61 @@ TEST(RunConfigJson, SerialisedConfigReadsBackIdentically) {
   EXPECT_EQ(config_to_json(back).dump(), once.dump());
 }
 
+TEST(RunConfigJson, HugeValuesAreRefusedNamingTheField) {
+  EXPECT_EQ(error_of(R"({"sensing_range": 1e308})"),
+            "run.json: sensing_range: must be a finite number of magnitude at most 1e+07, got 1e+308");
+  EXPECT_EQ(error_of(R"({"t_max": 1e10})"),
+            "run.json: t_max: must be a finite number of magnitude at most 1e+07, got 1e+10");
+  EXPECT_EQ(error_of(R"({"solver": {"relative_tolerance": 2}})"),
+            "run.json: solver.relative_tolerance: must be a finite number of magnitude at most 1, got 2");
+  EXPECT_EQ(error_of(R"({"unicycle": {"max_turn_rate": -1e300}})"),
+            "run.json: unicycle.max_turn_rate: must be a finite number of magnitude at most 1e+09, got -1e+300");
+  EXPECT_EQ(error_of(R"({"start": [[0, 1e7]]})"),
+            "run.json: start[0]: lies outside the supported coordinate range |x|, |y| <= 1e6 m");
+  // The largest values allowed pass the reader (validate() checks the rest).
+  EXPECT_EQ(error_of(R"({"sensing_range": 1e7, "sagitta": 1, "t_max": 1e7, "sample_spacing": 1})"), "");
+}
+
+TEST(RunConfigJson, IntegersMustFitTheirField) {
+  // Used to wrap around through get<int>(): 4294967297 robots became 1.
+  EXPECT_EQ(error_of(R"({"robots": 4294967297})"),
+            "run.json: robots: must be an integer of magnitude at most 1000, got 4294967297");
+  EXPECT_EQ(error_of(R"({"robots": -9223372036854775808})"),
+            "run.json: robots: must be an integer of magnitude at most 1000, got -9223372036854775808");
+  EXPECT_EQ(error_of(R"({"quadrature": {"max_evaluations": 18446744073709551615}})"),
+            "run.json: quadrature.max_evaluations: must be an integer of magnitude at most "
+            "1000000000, got 18446744073709551615");
+  EXPECT_EQ(error_of(R"({"robots": 1000})"), "");
+}
+
+TEST(RunConfigJson, LimitsBetweenFields) {
+  EXPECT_EQ(error_of(R"({"theta": 1e-300})"), "run.json: theta: must be at least 0.001 rad, got 1e-300");
+  EXPECT_EQ(error_of(R"({"sensing_range": 2e6})"),  // with the default sagitta 1e-3
+            "run.json: sagitta: must be at least 1e-9 x sensing_range (0.002 m), got 0.001");
+  EXPECT_EQ(error_of(R"({"sensing_range": 1e6, "sagitta": 0.01})"), "");
+  // A step of 1e-300 s hung the run: t_max / min_step bounds the number of steps.
+  EXPECT_EQ(error_of(R"({"solver": {"min_step": 1e-300, "max_step": 1e-300}})"),
+            "run.json: solver.min_step: allows more than 1e9 steps up to t_max (t_max / "
+            "solver.min_step = 2e+303)");
+  EXPECT_EQ(error_of(R"({"sample_spacing": 1e-300})"),
+            "run.json: sample_spacing: gives more than 1e7 trace samples up to t_max (t_max / "
+            "sample_spacing = 2e+303)");
+}
+
+TEST(RunConfigText, GoesThroughTheSharedJsonReader) {
+  auto error = [](const std::string& text) {
+    try {
+      parse_config_text(text, "c.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error(R"({"sigma": 1e999})"), "c.json: sigma: not a finite number (number overflow parsing '1e999')");
+  EXPECT_EQ(error("{\"solver\": " + std::string(100000, '[')), "c.json: JSON nested deeper than 64 levels (line 1, column 75)");
+  EXPECT_EQ(error("[1]"), "c.json: (top level): must be a JSON object");
+  EXPECT_EQ(parse_config_text(R"({"sigma": 1.5})", "c.json").sigma, 1.5);
+}
+
 }  // namespace
 }  // namespace dcv::cli

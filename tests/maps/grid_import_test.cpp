@@ -252,6 +252,15 @@ TEST(GridImport, RosErrorsNameTheLine) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(GridImport, PgmPixelValuesAreNonNegativeIntegers) {
+  try {
+    parse_pgm("P2 2 1 255\n0 -5\n", "neg.pgm", 1.0, {}, 0.65, 0.196, false);
+    ADD_FAILURE() << "a negative pixel was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "neg.pgm: pixel (row 0, column 1): expected a pixel value (a non-negative integer)");
+  }
+}
+
 TEST(GridImport, RosKeysBeyondTheSevenAreIgnoredWithANote) {
   // nav2's maps carry map_type; map_server ignores keys it does not use, and so do we.
   const std::filesystem::path yaml = kGridData / "room_map_type.yaml";

@@ -1,0 +1,14 @@
+// libFuzzer entry point: ASCII grids (dcv::parse_ascii_grid + grid_to_map, as `import-grid --ascii`).
+// Built by clang with -DDCV_BUILD_FUZZERS=ON (-fsanitize=fuzzer,address,undefined);
+// docs/fuzzing.md.
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "fuzz_targets.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  dcv::fuzz::ascii_grid(std::string_view(reinterpret_cast<const char*>(data), size));
+  return 0;
+}
