@@ -168,15 +168,18 @@ std::vector<Command> ClosedLoopModel::commands(std::span<const double> x) const 
   return out;
 }
 
-void ClosedLoopModel::rhs(double /*t*/, std::span<const double> x, std::span<double> dxdt) const {
-  std::vector<Command> cmds;
-  try {
-    cmds = commands(x);
-  } catch (const std::invalid_argument& e) {
-    // A trial state outside Q (or Q_ε): CVODE retries with a smaller step.
-    throw RecoverableRhsError(e.what());
+bool ClosedLoopModel::admissible(std::span<const double> x) const {
+  for (const Vec2 p : state_positions(control_.dynamics, x)) {
+    if (!in_q_epsilon(snapshot_->indices(), p, control_.epsilon)) return false;
   }
-  derivative(x, cmds, dxdt);
+  return true;
+}
+
+void ClosedLoopModel::rhs(double /*t*/, std::span<const double> x, std::span<double> dxdt) const {
+  // A trial state outside Q_ε is not a state of the loop: the one case CVODE retries with a
+  // smaller step. Every other exception of the strategies is an error of the engine.
+  if (!admissible(x)) throw RecoverableRhsError("trial state outside Q_eps");
+  derivative(x, commands(x), dxdt);
 }
 
 void ClosedLoopModel::evaluate(std::span<const double> x, std::span<double> dxdt,
@@ -240,13 +243,11 @@ std::vector<EventSpec> ClosedLoopModel::events() const {
 
 void ClosedLoopModel::event_values(double /*t*/, std::span<const double> x,
                                    std::span<double> g) const {
-  std::vector<Command> cmds;
-  try {
-    cmds = commands(x);
-  } catch (const std::invalid_argument&) {
+  if (!admissible(x)) {
     for (double& gi : g) gi = 1.0;  // not a state of the loop: no event here
     return;
   }
+  const std::vector<Command> cmds = commands(x);
   for (std::size_t i = 0; i < cmds.size(); ++i) {
     g[i] = snapshot_->share(i).empty() ? 1.0 : equilibrium_measure(cmds[i]) - threshold_;
   }

@@ -132,17 +132,17 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     record_statistics(stats);
     const std::vector<Vec2> p = state_positions(dynamics, x);
     if (loop.trace().samples.empty() || loop.trace().samples.back().t < t) {
-      // After a failure the state may be one the strategy refuses (outside Q): the trace
-      // then ends with the last good sample, and the status says why.
-      try {
+      // After a solver failure the state may lie outside Q_ε, where the strategies are not
+      // defined: the trace then ends with the last good sample, and the status says why.
+      bool admissible = true;
+      for (const Vec2 q : p) admissible = admissible && in_q_epsilon(indices, q, config.epsilon);
+      if (admissible || status != RunStatus::kSolverFailure) {
         loop.sample(t, p, state_headings(dynamics, x));
-      } catch (const std::invalid_argument&) {
-        if (status != RunStatus::kSolverFailure) throw;
       }
     }
     return loop.finish(t, status, std::move(message), p);
   };
-  try {
+  {  // An exception here is an error of the engine (exit 1); CVODE's failures are statuses.
     loop.sense(starts);
     loop.rebuild(t, starts);
     // The unicycle starts at the loop's initial heading (δ* for orientation, else 0).
@@ -169,12 +169,12 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     // positions, the seeded perturbation of the robots whose separatrix event fired, the
     // headings, the new snapshot and its model, and CVODE restarted with `initial_step`.
     const auto end_segment = [&](double t_end, const std::vector<int>& fired,
-                                 double initial_step) {
+                                 double initial_step, const char* kind = "separatrix") {
       std::vector<Vec2> p = state_positions(dynamics, x);
       loop.sense(p);
       for (const int i : fired) {
         const auto k = static_cast<std::size_t>(i);
-        p[k] = loop.perturb(t_end, k, p[k]);
+        p[k] = loop.perturb(t_end, k, p[k], kind);
       }
       set_state_positions(dynamics, p, x);
       t = t_end;
@@ -189,6 +189,10 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     while (true) {
       if (loop.explored()) return finish(RunStatus::kExplored, "explored fraction reached the target");
       if (loop.stalled(t)) {
+        if (const auto kicked = loop.stall_kick(t); !kicked.empty()) {
+          end_segment(t, std::vector<int>(kicked.begin(), kicked.end()), min_step, "stall_perturbation");
+          continue;
+        }
         return finish(RunStatus::kStalled,
                       "no progress with frontier left (docs/time-integration.md)");
       }
@@ -255,8 +259,6 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       end_segment(t1, r.status == StepStatus::kEvent ? r.fired_events : std::vector<int>{},
                   std::clamp(2.0 * h_taken, min_step, config.solver.max_step));
     }
-  } catch (const std::exception& e) {
-    return finish(RunStatus::kSolverFailure, e.what());
   }
 }
 

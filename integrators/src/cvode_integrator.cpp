@@ -6,6 +6,8 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
+#include <exception>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -63,6 +65,7 @@ struct CvodeIntegrator::Impl {
   double t = 0.0;
   SolverStatistics finished;  // counters of segments before the last re-initialisation
   std::string rhs_error;      // message of a fatal exception thrown by the model
+  std::exception_ptr model_exception;  // that exception, rethrown by step()
 
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
@@ -71,11 +74,9 @@ struct CvodeIntegrator::Impl {
       return 0;
     } catch (const RecoverableRhsError&) {
       return 1;  // CVRhsFn > 0: recoverable, CVODE retries with a smaller step
-    } catch (const std::exception& e) {
-      self->rhs_error = e.what();
-      return -1;
     } catch (...) {
-      self->rhs_error = "unknown exception in the right-hand side";
+      self->rhs_error = "exception in the right-hand side";
+      self->model_exception = std::current_exception();
       return -1;
     }
   }
@@ -86,8 +87,9 @@ struct CvodeIntegrator::Impl {
       self->system->event_values(t, view(y),
                                  std::span<double>(g, static_cast<std::size_t>(self->n_events)));
       return 0;
-    } catch (const std::exception& e) {
-      self->rhs_error = e.what();
+    } catch (...) {
+      self->rhs_error = "exception in the event functions";
+      self->model_exception = std::current_exception();
       return -1;
     }
   }
@@ -188,6 +190,13 @@ StepResult CvodeIntegrator::step(double t_stop) {
     if (!m.rhs_error.empty()) result.message += ": " + m.rhs_error;
     result.t = m.t;  // roll back to the last state known good
     std::copy(before.begin(), before.end(), N_VGetArrayPointer(m.y.get()));
+    // An exception of the model (other than RecoverableRhsError) is an error of the model,
+    // not of the solver: it leaves step() as itself.
+    if (m.model_exception) {
+      std::exception_ptr e = std::exchange(m.model_exception, nullptr);
+      m.rhs_error.clear();
+      std::rethrow_exception(e);
+    }
     return result;
   }
   m.t = t_reached;

@@ -2,7 +2,6 @@
 // orientation DisCoverage) and the fallback law p^{k+1} = p^k + v·u^k, ‖u^k‖ ≤ 1 (5.2.2),
 // one mapping update per iteration; time counted in iterations.
 #include <cmath>
-#include <exception>
 
 #include "exploration_loop.h"
 
@@ -22,13 +21,19 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
       ++next_sample;
     }
   };
-  try {
+  {  // An exception here is an error of the engine (exit 1), never a run status.
     loop.sense(p);
     loop.rebuild(t, p);
     loop.sample(t, p);
     while (true) {
       if (loop.explored()) break;
       if (loop.stalled(t)) {
+        if (const auto kicked = loop.stall_kick(t); !kicked.empty()) {
+          for (const std::size_t i : kicked) p[i] = loop.perturb(t, i, p[i], "stall_perturbation");
+          loop.sense(p);
+          loop.rebuild(t, p);
+          continue;
+        }
         if (loop.trace().samples.back().t < t) loop.sample(t, p);
         return loop.finish(t, RunStatus::kStalled,
                            "no progress with frontier left (docs/time-integration.md)", p);
@@ -69,8 +74,6 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
       loop.rebuild(t, p);
       take_samples();
     }
-  } catch (const std::exception& e) {
-    return loop.finish(t, RunStatus::kSolverFailure, e.what(), p);
   }
   if (loop.trace().samples.back().t < t) loop.sample(t, p);
   return loop.finish(t, RunStatus::kExplored, "explored fraction reached the target", p);

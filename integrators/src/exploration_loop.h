@@ -50,10 +50,20 @@ class ExplorationLoop {
   /// The seeded separatrix perturbation of robot i (Cor. 4.2/4.4): a random direction,
   /// magnitude config.separatrix.perturbation, halved until p' is in Q_ε and [p, p'] ⊂ Q.
   /// Returns p unchanged if 30 halvings do not succeed. Records the event.
-  Vec2 perturb(double t, std::size_t i, Vec2 p);
+  /// `kind` names the event: "separatrix", or "stall_perturbation" for stall_kick().
+  Vec2 perturb(double t, std::size_t i, Vec2 p, const char* kind = "separatrix");
 
-  /// p + d if that point is in Q_ε and [p, p + d] ⊂ Q, else with d halved (≤ 30 times).
+  /// p + d if that point is in Q_ε and [p, p + d] ⊂ Q; else, a step blocked by ∂Q_ε slides
+  /// along it: d rotated by ±15°, ±30°, …, ±75° and shortened to |d|·cos of the angle (the
+  /// projection of the step onto a wall at that angle), the smallest rotation first, the
+  /// counter-clockwise one first at equal angles; else d halved (≤ 30 times).
   Vec2 admissible_move(Vec2 p, Vec2 d) const;
+
+  /// Before a run is declared stalled: the robots with frontier left in their cells, to be
+  /// moved by the seeded perturbation of §5.3 ("an arbitrarily small perturbation" that keeps
+  /// robots off the boundary), and the stall window restarted. At most kStallKicks times
+  /// without progress in between; then empty, and the run is stalled.
+  std::vector<std::size_t> stall_kick(double t);
   /// `to` is in Q_ε and the segment [from, to] does not leave Q.
   bool admissible(Vec2 from, Vec2 to) const;
 
@@ -61,6 +71,7 @@ class ExplorationLoop {
                            const std::vector<Vec2>& positions);
 
   static constexpr int kStallPerturbations = 5;
+  static constexpr int kStallKicks = 3;
 
  private:
 
@@ -81,6 +92,7 @@ class ExplorationLoop {
   std::vector<std::optional<Vec2>> last_sensed_;  ///< per robot, where it last sensed
   std::vector<Vec2> check_positions_;
   int check_perturbations_ = 0;
+  int stall_kicks_ = 0;  ///< stall_kick() calls since the last progress
 };
 
 }  // namespace dcv::detail

@@ -89,6 +89,9 @@ class ClosedLoopModel final : public OdeSystem {
                   ControlSettings control, std::vector<double> headings,
                   double gradient_threshold);
   int dimension() const override;
+  /// Every robot of the state x is in Q_ε (the loop's state space); rhs throws
+  /// RecoverableRhsError for any other x, and only for it.
+  bool admissible(std::span<const double> x) const;
   void rhs(double t, std::span<const double> x, std::span<double> dxdt) const override;
   std::vector<EventSpec> events() const override;
   void event_values(double t, std::span<const double> x, std::span<double> g) const override;
