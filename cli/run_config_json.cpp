@@ -79,7 +79,7 @@ class ObjectReader {
     return it == j_.end() ? nullptr : &*it;
   }
 
-  /// A number; |value| ≤ `max` (kLength, kRate, ... below: the limits of docs/run-config.md).
+  /// A number; |value| ≤ `max` (kLength, kRate, ... above: the limits of docs/run-config.md).
   void number(const std::string& key, double& out, double max) {
     if (const auto* v = get(key)) {
       if (!v->is_number()) throw InputError(where_, path(key), "must be a number");

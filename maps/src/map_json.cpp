@@ -61,6 +61,12 @@ std::string parse_text(const Json& doc, const char* key, const std::string& labe
 
 std::string number(double v) { return Json(v).dump(); }
 
+/// A JSON string literal; bytes that are not UTF-8 (a file name's stem used as the map's
+/// name, say) become U+FFFD instead of making dump() throw.
+std::string text_literal(const std::string& s) {
+  return Json(s).dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 std::string ring_text(const Ring& ring, const std::string& indent) {
   std::string s = "[";
   for (std::size_t i = 0; i < ring.size(); ++i) {
@@ -123,9 +129,9 @@ PolygonMap load_map(const std::filesystem::path& file, std::vector<std::string>*
 }
 
 std::string map_to_json(const PolygonMap& map) {
-  std::string s = "{\n  \"name\": " + Json(map.name).dump();
-  if (!map.description.empty()) s += ",\n  \"description\": " + Json(map.description).dump();
-  if (!map.source.empty()) s += ",\n  \"source\": " + Json(map.source).dump();
+  std::string s = "{\n  \"name\": " + text_literal(map.name);
+  if (!map.description.empty()) s += ",\n  \"description\": " + text_literal(map.description);
+  if (!map.source.empty()) s += ",\n  \"source\": " + text_literal(map.source);
   s += ",\n  \"boundary\": " + ring_text(map.boundary, "  ");
   s += ",\n  \"obstacles\": [";
   for (std::size_t k = 0; k < map.obstacles.size(); ++k) {

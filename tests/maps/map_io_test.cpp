@@ -293,6 +293,15 @@ TEST(MapIo, MoreFaultsAreReportedPrecisely) {
             "t.json: start[0]: (0, 2) lies on the boundary (edge 3\u20130); a start must be inside Q");
 }
 
+TEST(MapIo, ANameThatIsNotUtf8IsWrittenWithReplacementCharacters) {
+  // The name defaults to the file's stem, and file names are bytes.
+  const PolygonMap m = parse_map(R"({"boundary": [[0,0],[4,0],[4,4]], "obstacles": []})", "m\xff.json");
+  ASSERT_EQ(m.name, "m\xff");
+  std::string text;
+  ASSERT_NO_THROW(text = map_to_json(m));  // threw nlohmann::type_error 316 before
+  EXPECT_EQ(parse_map(text, "back.json").name, "m\xef\xbf\xbd");  // U+FFFD
+}
+
 TEST(MapIo, TwoRoomsMeetingAtAPointAreTwoComponents) {
   // A boundary ring pinched at (2,2) with both lobes inside: the interior is disconnected.
   const std::string text = R"({"boundary": [[0,0],[2,0],[2,2],[4,2],[4,4],[2,4],[2,2],[0,2]], "obstacles": [])";
