@@ -33,6 +33,7 @@ dcv_add_test_suite(dcv_engine_tests
     engine/voronoi_test.cpp
     engine/explored_set_test.cpp
     engine/explored_set_union_test.cpp
+    engine/explored_set_stress_test.cpp
     engine/star_domain_ops_test.cpp
     engine/density_test.cpp
     engine/quadrature_test.cpp
@@ -48,6 +49,7 @@ dcv_add_test_suite(dcv_integrators_tests
     integrators/exploration_test.cpp
     integrators/dynamics_test.cpp
     integrators/scenario_test.cpp
+    integrators/real_maps_test.cpp
   LIBS dcv::integrators)
 
 dcv_add_test_suite(dcv_analysis_tests

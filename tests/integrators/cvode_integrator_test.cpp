@@ -132,17 +132,24 @@ TEST(CvodeIntegrator, ReinitialiseRestartsAndAccumulatesStatistics) {
   EXPECT_GT(s.steps, steps_first);
 }
 
-TEST(CvodeIntegrator, ModelExceptionBecomesFailureStatusNotCrash) {
+// An exception of the model (other than RecoverableRhsError) is an error of the model, not a
+// solver failure: it leaves step() as itself, with the state rolled back to the last good step.
+TEST(CvodeIntegrator, ModelExceptionLeavesStepAsItselfNotAsAStatus) {
   Throwing sys;
   const double x0[] = {0.0};
   CvodeIntegrator integ(sys, 0.0, x0);
-  StepResult r;
-  for (int i = 0; i < 1000; ++i) {
-    r = integ.step(1.0);
-    if (r.status != StepStatus::kStep) break;
+  bool thrown = false;
+  for (int i = 0; i < 1000 && !thrown; ++i) {
+    try {
+      const StepResult r = integ.step(1.0);
+      ASSERT_NE(r.status, StepStatus::kFailure) << r.message;
+      if (r.status != StepStatus::kStep) break;
+    } catch (const std::runtime_error& e) {
+      thrown = true;
+      EXPECT_NE(std::string(e.what()).find("model broke"), std::string::npos) << e.what();
+    }
   }
-  ASSERT_EQ(r.status, StepStatus::kFailure);
-  EXPECT_NE(r.message.find("model broke"), std::string::npos) << r.message;
+  EXPECT_TRUE(thrown);
   EXPECT_LE(integ.time(), 0.5 + 1e-12);
 }
 

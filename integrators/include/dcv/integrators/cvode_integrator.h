@@ -28,8 +28,10 @@ enum class StepStatus {
   kStep,          ///< one internal step taken, t < t_stop
   kReachedStop,   ///< t == t_stop
   kEvent,         ///< stopped at a root of an event function (see fired_events)
-  kFailure,       ///< CVODE or the model failed (message says why); the state is the last
-                  ///< good one; call reinitialise() before stepping again
+  kFailure,       ///< CVODE failed (message says why); the state is the last good one;
+                  ///< call reinitialise() before stepping again. An exception of the model
+                  ///< (other than RecoverableRhsError) is not a status: step() rolls the
+                  ///< state back and rethrows it.
 };
 
 struct StepResult {

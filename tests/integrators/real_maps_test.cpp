@@ -1,0 +1,116 @@
+// The closed loop on real maps and on the runs that once failed (issue "The closed loop on
+// real maps"): the TurtleBot3 occupancy grid, the three seeded library runs that ended
+// solver_failure through Boost.Geometry's overlays, and the four-room orientation run that
+// stalled on the tip of a wall stub.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "dcv/maps/grid_import.h"
+#include "run_test_support.h"
+
+namespace dcv::test {
+namespace {
+
+/// The issue's sweep configuration: 3 random robots, r = 2, r̄ = 0.5, σ = 2, v = 0.2,
+/// discrete time, t_max = 1000 (the CLI's defaults otherwise).
+RunConfig sweep_config(const std::string& map, StrategyKind strategy, std::uint64_t seed) {
+  RunConfig c;
+  c.map = map;
+  c.strategy = strategy;
+  c.robots = 3;
+  c.seed = seed;
+  c.time = TimeMode::kDiscrete;
+  c.t_max = 1000;
+  c.sample_spacing = 10;
+  return c;
+}
+
+ExplorationResult run(const RunConfig& c, const MapIndices& indices) {
+  return run_exploration(c, indices, start_positions(c, indices, "test"));
+}
+
+void expect_explored(const ExplorationResult& r, const MapIndices& indices, double epsilon) {
+  EXPECT_EQ(r.trace.status, RunStatus::kExplored) << r.trace.status_message;
+  EXPECT_TRUE(r.explored.is_valid()) << r.explored.validity_diagnostic();
+  expect_invariants(r.trace, indices, epsilon);
+}
+
+struct LibraryCase {
+  std::string map;
+  StrategyKind strategy;
+  std::uint64_t seed;
+};
+
+class FormerSolverFailures : public ::testing::TestWithParam<LibraryCase> {};
+
+// Each ended solver_failure ("explored-area intersection failed its consistency check") with
+// the double-precision overlays: convex mindist seeds 5 and 9 (t = 73, 25), four rooms
+// centroidal seed 18 (t = 44).
+TEST_P(FormerSolverFailures, Explore) {
+  const LibraryCase& k = GetParam();
+  const MapIndices indices(library_map(k.map));
+  const RunConfig c = sweep_config(k.map, k.strategy, k.seed);
+  expect_explored(run(c, indices), indices, c.epsilon);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Library, FormerSolverFailures,
+    ::testing::Values(LibraryCase{"convex_15x10", StrategyKind::kMinDist, 5},
+                      LibraryCase{"convex_15x10", StrategyKind::kMinDist, 9},
+                      LibraryCase{"four_rooms_15x10", StrategyKind::kCentroidal, 18}),
+    [](const auto& info) {
+      return info.param.map + "_" + std::string(to_string(info.param.strategy)) + "_seed" +
+             std::to_string(info.param.seed);
+    });
+
+// Robot 0 sat on the tip of the bottom wall stub at (7.6, 1.0) with its target equal to its
+// position (t = 239, 0.998 explored). Four rooms satisfies every condition of the theorems
+// here, so the run must explore; the perturbation before a stall moves the robot off the tip.
+TEST(RealMaps, FourRoomsOrientationSeed2ContinuousExplores) {
+  const MapIndices indices(library_map("four_rooms_15x10"));
+  RunConfig c = sweep_config("four_rooms_15x10", StrategyKind::kOrientation, 2);
+  c.time = TimeMode::kContinuous;
+  c.theta = 0.5;
+  c.t_max = 2000;
+  expect_explored(run(c, indices), indices, c.epsilon);
+}
+
+/// The TurtleBot3 world as map_server gives it (tests/data/ros), imported as a user would.
+const PolygonMap& tb3_sandbox() {
+  static const PolygonMap map =
+      import_ros_map(std::string(DCV_SOURCE_DIR) + "/tests/data/ros/tb3_sandbox.yaml");
+  return map;
+}
+
+class TurtleBotDiscrete : public ::testing::TestWithParam<StrategyKind> {};
+
+// The issue's real-map configuration: 3 robots, r = 2, r̄ = 0.3, ε = 0.1, σ = 2, v = 0.2. Before:
+// every strategy ended solver_failure or stalled (robots pressed against the pillars).
+TEST_P(TurtleBotDiscrete, ExploresWithoutFailure) {
+  const MapIndices indices(tb3_sandbox());
+  RunConfig c = sweep_config("tb3_sandbox", GetParam(), 1);
+  c.integration_range = 0.3;
+  c.epsilon = 0.1;
+  const ExplorationResult r = run(c, indices);
+  EXPECT_TRUE(r.explored.is_valid()) << r.explored.validity_diagnostic();
+  expect_invariants(r.trace, indices, c.epsilon);
+  if (GetParam() == StrategyKind::kCentroidal) {
+    // A finding, not a defect: condition (4.30) fails on this map (r̄_max < 0: the grid's
+    // 0.1 m gaps are narrower than 2ε) and the normalised discrete law settles into a
+    // 2-cycle at a local equilibrium of H with frontier left. It must not fail, and it
+    // explores most of the map first.
+    EXPECT_NE(r.trace.status, RunStatus::kSolverFailure) << r.trace.status_message;
+    EXPECT_GE(r.explored.explored_fraction(), 0.85);
+  } else {
+    EXPECT_EQ(r.trace.status, RunStatus::kExplored) << r.trace.status_message;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Strategies, TurtleBotDiscrete,
+                         ::testing::Values(StrategyKind::kCentroidal, StrategyKind::kMinDist,
+                                           StrategyKind::kOrientation),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+}  // namespace
+}  // namespace dcv::test
