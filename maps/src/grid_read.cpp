@@ -235,12 +235,13 @@ RosMapYaml parse_ros_yaml(const std::string& text, const std::string& label,
   if (notes) {
     // Sorted by line, as they appear in the file.
     std::vector<std::pair<int, std::string>> unknown;
-    for (const auto& [key, entry] : entries) {
+    for (const auto& entry : entries) {
       static const char* known[] = {"image", "resolution", "origin", "occupied_thresh",
                                     "free_thresh", "negate", "mode"};
+      const std::string& key = entry.first;  // (clang 14 cannot capture a structured binding)
       if (std::find_if(std::begin(known), std::end(known),
                        [&](const char* k) { return key == k; }) == std::end(known)) {
-        unknown.emplace_back(entry.line, key);
+        unknown.emplace_back(entry.second.line, key);
       }
     }
     std::sort(unknown.begin(), unknown.end());

@@ -9,9 +9,9 @@ namespace dcv {
 
 /// |x|, |y| ≤ kMaxCoordinate metres for every vertex and start point. Then every area
 /// (≤ 4e12 m²), squared distance (≤ 8e12 m²) and product of two coordinate differences
-/// the engine forms stays finite, and one unit in the last place of a coordinate
-/// (≤ 1.2e-10 m at 1e6 m) stays below the engine's absolute tolerances (1 nm snapping of
-/// the explored set, 1e-9 margins), which would lose their meaning much further out.
+/// the engine forms stays finite, one unit in the last place of a coordinate (≤ 1.2e-10 m
+/// at 1e6 m) stays below the engine's absolute tolerances (1e-9 m margins, the 1e-7 m wall
+/// margin), and the explored set's lattice (2^-29 m, at most 2^53 units) holds ~1.7e7 m.
 inline constexpr double kMaxCoordinate = 1e6;
 
 /// Largest occupancy grid a reader accepts: cells per side and in total. The import needs
