@@ -26,11 +26,17 @@ for map in "${maps[@]}"; do
       cmd=("$bin" run --map "$map" --strategy "$strategy" --robots 3 --seed "$seed"
            --sensing-range 2 --integration-range "${RBAR:-0.5}" --sigma 2 --speed 0.2
            --epsilon "${EPSILON:-0}" --time "$time" --t-max "$tmax" --out "$out/trace.json")
-      line=$("${cmd[@]}" 2>&1 | grep '^status' || true)
+      rc=0
+      output=$("${cmd[@]}" 2>&1) || rc=$?
+      line=$(grep '^status' <<<"$output" || true)
       status=$(awk '{print $2}' <<<"$line" | tr -d ,)
+      if [ -z "$status" ]; then  # no status line: an error (exit 1 internal, 2 bad input)
+        status="exit_$rc"
+        line=$(tail -1 <<<"$output")
+      fi
       tally[$status]=$(( ${tally[$status]:-0} + 1 ))
       echo "$(basename "$map") $strategy seed $seed: $line"
-      [ "$status" = solver_failure ] && echo "  replay: ${cmd[*]}"
+      case "$status" in solver_failure | exit_*) echo "  replay: ${cmd[*]}" ;; esac
     done
   done
 done

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -22,9 +23,22 @@ double radius_scale(const StarDomain& domain, const char* where) {
   for (const auto& s : domain.sectors) {
     if (!(s.theta_end > s.theta_begin)) continue;
     for (int j = 0; j <= 4; ++j) {
-      const double th = s.theta_begin + (s.theta_end - s.theta_begin) * j / 4.0;
+      // The sector's own end angles exactly: a sector closed at a tangency of an ε-disk
+      // (close_tangent_windows) is finite up to its end but not one ulp beyond, where
+      // begin + (end − begin)·4/4 may round to.
+      const double th = j == 4 ? s.theta_end
+                               : std::min(s.theta_end,
+                                          s.theta_begin + (s.theta_end - s.theta_begin) * j / 4.0);
       const double r = radial_distance(s.bound, domain.center, th);
-      if (std::isinf(r)) throw std::invalid_argument(std::string(where) + ": domain is unbounded");
+      if (std::isinf(r)) {
+        std::ostringstream msg;
+        msg.precision(17);
+        msg << where << ": domain is unbounded: sector [" << s.theta_begin << ", "
+            << s.theta_end << "], bound kind " << static_cast<int>(s.bound.kind) << " (c = ("
+            << s.bound.c.x << ", " << s.bound.c.y << "), r = " << s.bound.r << "), theta " << th
+            << ", centre (" << domain.center.x << ", " << domain.center.y << ")";
+        throw std::invalid_argument(msg.str());
+      }
       radius = std::max(radius, r);
     }
   }

@@ -52,6 +52,28 @@ TEST(Quadrature, DiskWithConstantDensityIsExact) {
   EXPECT_NEAR(a.polar_moment, kPi * std::pow(r, 4) / 2, 1e-12 * std::pow(r, 4));
 }
 
+// A sector of V*_ε closed exactly at the tangency of an ε-disk around a wall vertex (recorded
+// from a maze run, ε = 0.05): ρ is finite up to the sector's end but not one ulp beyond, where
+// the sampling begin + (end − begin)·4/4 once rounded to ("domain is unbounded").
+TEST(Quadrature, SectorClosedAtADiskTangencyIsIntegrable) {
+  const Vec2 p{7.7049832471184327, 1.184996622997702};
+  const RadialBound disk = RadialBound::disk_entry({8, 1.2000000000000002}, 0.05);
+  const StarDomain d{p, {{0.061157717715881008, 0.22089423118786519, disk}}};
+  ASSERT_TRUE(std::isfinite(radial_distance(disk, p, d.sectors[0].theta_end)));
+  double reference = 0.0;  // midpoint rule of ∫ ρ²/2 dθ
+  const int n = 20000;
+  const double a = d.sectors[0].theta_begin, b = d.sectors[0].theta_end;
+  for (int k = 0; k < n; ++k) {
+    const double rho = radial_distance(disk, p, a + (b - a) * (k + 0.5) / n);
+    reference += 0.5 * rho * rho * (b - a) / n;
+  }
+  const WeightedMoments closed = weighted_moments(d, ConstantDensity(1.0));
+  EXPECT_NEAR(closed.mass, reference, 1e-6 * reference);
+  const WeightedMoments adaptive =
+      weighted_moments(d, FunctionDensity([](Vec2) { return 1.0; }), {1e-10, 1e-14, 200000});
+  EXPECT_NEAR(adaptive.mass, reference, 1e-6 * reference);
+}
+
 TEST(Quadrature, HalfDiskCentroidIsFourROverThreePiFromTheWall) {
   // Robot on the wall y = 0: it sees the upper half-disk only (one circle sector).
   const double r = 1.3;
