@@ -69,11 +69,12 @@ class ExploredSet {
   ExploredSet(ExploredSet&&) noexcept;
   ExploredSet& operator=(ExploredSet&&) noexcept;
 
-  /// S ← S ∪ sensed (the mapping update). `sensed` is a simple counter-clockwise ring with
-  /// vertices in Q (up to rounding), e.g. an r-limited visibility polygon (Def. 2.11).
+  /// S ← S ∪ sensed (the mapping update). `sensed` is a counter-clockwise ring with vertices
+  /// in Q (up to rounding), e.g. an r-limited visibility polygon (Def. 2.11); a ring that
+  /// crosses itself (rounding at a needle) contributes its non-zero winding region.
   /// Cost: proportional to the tiles it overlaps, independent of earlier updates.
   /// \throws std::invalid_argument if `sensed` has < 3 vertices, a non-finite coordinate,
-  /// or non-positive signed area, or is not a simple ring.
+  /// or non-positive signed area.
   void add(const Ring& sensed);
 
   /// |S|, m² (numerical: double-precision polygon areas, relative error ~1e-12).
