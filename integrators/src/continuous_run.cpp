@@ -51,7 +51,8 @@ struct EulerStreak {
 
 /// Explicit Euler steps of length h on the frozen model from (t, x) until every robot's path
 /// reaches `path_limit`, `duration` has passed, t_stop, or a separatrix event (falling
-/// crossing of g) fires. A robot whose step would leave Q_ε or cross a wall takes the largest
+/// crossing of g) fires. A robot whose step would leave Q_ε or cross a wall slides along the
+/// boundary (positions-only dynamics, ExplorationLoop::admissible_move) or takes the largest
 /// admissible fraction 2^-j (j ≤ 10) of it, or stays.
 EulerStreak euler_streak(const ClosedLoopModel& model, const detail::ExplorationLoop& loop,
                          DynamicsKind dynamics, double t, std::vector<double> x, double h,
@@ -81,6 +82,16 @@ EulerStreak euler_streak(const ClosedLoopModel& model, const detail::Exploration
     const std::size_t stride = state_stride(dynamics);
     const std::vector<Vec2> from = state_positions(dynamics, x);
     for (std::size_t i = 0; i < robots; ++i) {
+      if (stride == 2) {
+        // Position-only dynamics: the step slides along ∂Q_ε where it is blocked, as in
+        // discrete time (ExplorationLoop::admissible_move), before it is shortened.
+        const Vec2 to = loop.admissible_move(
+            from[i], step * Vec2{dxdt[stride * i], dxdt[stride * i + 1]});
+        x[stride * i] = to.x;
+        x[stride * i + 1] = to.y;
+        path[i] += distance(from[i], to);
+        continue;
+      }
       double fraction = 1.0;
       for (int halvings = 0; halvings <= 10; ++halvings, fraction *= 0.5) {
         const Vec2 to{x[stride * i] + fraction * step * dxdt[stride * i],
@@ -186,6 +197,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     };
     const double min_step = config.solver.min_step;
     bool euler_mode = false;  // the last CVODE step fell below min_step
+    double last_failure_t = -1.0;  // time of the last CVODE failure: a second one there ends the run
     while (true) {
       if (loop.explored()) return finish(RunStatus::kExplored, "explored fraction reached the target");
       if (loop.stalled(t)) {
@@ -216,7 +228,17 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       }
       const StepResult r = integrator.step(config.t_max);
       stats = integrator.statistics();
-      if (r.status == StepStatus::kFailure) return finish(RunStatus::kSolverFailure, r.message);
+      if (r.status == StepStatus::kFailure) {
+        // CVODE gave up on a step (a discontinuity of the law): redo the segment from the last
+        // good state with the checked explicit steps (docs/time-integration.md).
+        if (last_failure_t == t) return finish(RunStatus::kSolverFailure, r.message);
+        last_failure_t = t;
+        ++loop.trace().solver.cvode_failures;
+        loop.trace().events.push_back({t, "cvode_failure", -1, r.message});
+        integrator.reinitialise(t, x, min_step);
+        euler_mode = true;
+        continue;
+      }
       const double h_taken = integrator.last_step();
       const double t0 = t;
       const double t1 = r.t;

@@ -65,6 +65,7 @@ struct SolverSummary {
   long fallback_switches = 0;
   long euler_steps = 0;          ///< explicit steps of the sliding-mode fallback (continuous)
   long euler_evaluations = 0;    ///< right-hand-side evaluations of those steps
+  long cvode_failures = 0;       ///< CVODE step failures handed to the explicit steps
 };
 
 struct Trace {
