@@ -84,7 +84,9 @@ if(DCV_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "DCV_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
-  set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  # No vptr check: CGAL 5.5's arrangement iterators (Arrangement_2_iterators.h:340, used by
+  # every Polygon_set_2 merge) downcast a face to a type it is not, on valid maps.
+  set(sanitizers -fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined)
   # The parsers' libraries carry libFuzzer's coverage instrumentation and the sanitizers;
   # whatever links them links the sanitizer runtimes.
   foreach(lib dcv_maps dcv_cli dcv_fuzz_targets)
