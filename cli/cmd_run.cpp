@@ -16,6 +16,7 @@
 #include "atomic_file.h"
 #include "cli_common.h"
 #include "commands.h"
+#include "dcv/engine/explored_set.h"
 #include "dcv/engine/voronoi.h"
 #include "dcv/integrators/exploration.h"
 #include "dcv/maps/input_error.h"
@@ -129,6 +130,9 @@ std::string optional_time(const std::optional<double>& t) { return t ? fixed(*t,
 void run(const RunFlags& flags) {
   const RunConfig config = assemble_config(flags);
   const PolygonMap map = load_map_reporting(config.map);
+  if (const std::string why = explored_set_limit_violation(map); !why.empty()) {
+    throw InputError(config.map, "", "cannot be explored: " + why);
+  }
   const MapIndices indices(map);
   const std::vector<Vec2> starts =
       start_positions(config, indices, flags.config.empty() ? "command line" : flags.config);

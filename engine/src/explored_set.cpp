@@ -115,7 +115,35 @@ cl::Paths dilated_map(const cl::Paths& q, double h, const Lattice& lattice) {
   return out;
 }
 
+/// The lattice of a map: it resolves the wall margin (η ≥ 16 units: the push and the 2τ = η/8
+/// shift of wall-touching vertices survive the rounding) and keeps a tile's frame in
+/// Clipper's low range. \throws std::invalid_argument if the map's coordinates do not fit.
+Lattice lattice_for(const PolygonMap& map, double tile_size, double eta) {
+  double max_abs = 0.0;
+  for (Vec2 v : map.boundary) max_abs = std::max({max_abs, std::abs(v.x), std::abs(v.y)});
+  return Lattice(eta / 16.0, 0.5 * tile_size + 0.02 * tile_size, max_abs + 2.0 * tile_size);
+}
+
 }  // namespace
+
+std::string explored_set_limit_violation(const PolygonMap& map, ExploredSetOptions options) {
+  try {
+    double extent = 0.0;
+    for (Vec2 v : map.boundary) {
+      extent = std::max({extent, std::abs(v.x - map.boundary.front().x),
+                         std::abs(v.y - map.boundary.front().y)});
+    }
+    const double tile = std::max(options.tile_size, extent / kMaxTilesPerSide);
+    const double eta = options.wall_margin > 0.0
+                           ? options.wall_margin
+                           : std::min(1e-7, 1e-3 * explored::thinnest_feature(map));
+    if (!(eta > 0.0)) return "the map's thinnest feature is 0: walls touch";
+    (void)lattice_for(map, tile, eta);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return {};
+}
 
 double polyline_length(const Polyline& polyline) {
   double sum = 0.0;
@@ -215,12 +243,6 @@ ExploredSet::ExploredSet(const PolygonMap& map, ExploredSetOptions options)
   }
   if (map.boundary.size() < 3) throw std::invalid_argument("ExploredSet: map has no boundary");
   Impl& m = *impl_;
-  m.tile_size = options.tile_size;
-  m.overlap = 0.01 * options.tile_size;
-  m.eta = options.wall_margin > 0.0
-              ? options.wall_margin
-              : std::min(1e-7, 1e-3 * explored::thinnest_feature(map));
-
   double xmin = map.boundary.front().x, xmax = xmin, ymin = map.boundary.front().y, ymax = ymin;
   for (Vec2 v : map.boundary) {
     xmin = std::min(xmin, v.x);
@@ -228,11 +250,13 @@ ExploredSet::ExploredSet(const PolygonMap& map, ExploredSetOptions options)
     ymin = std::min(ymin, v.y);
     ymax = std::max(ymax, v.y);
   }
-  // The lattice resolves the wall margin (η ≥ 16 units: the push and the 2τ = η/8 shift of
-  // wall-touching vertices survive the rounding) and keeps a tile's frame in the low range.
-  const double max_abs = std::max({std::abs(xmin), std::abs(xmax), std::abs(ymin), std::abs(ymax)}) +
-                         2.0 * m.tile_size;
-  m.lattice = std::make_shared<Lattice>(m.eta / 16.0, 0.5 * m.tile_size + 2.0 * m.overlap, max_abs);
+  // At most kMaxTilesPerSide tiles along a side: a 200 km map with 3 m tiles would need 4e9.
+  m.tile_size = std::max(options.tile_size, std::max(xmax - xmin, ymax - ymin) / kMaxTilesPerSide);
+  m.overlap = 0.01 * m.tile_size;
+  m.eta = options.wall_margin > 0.0
+              ? options.wall_margin
+              : std::min(1e-7, 1e-3 * explored::thinnest_feature(map));
+  m.lattice = std::make_shared<Lattice>(lattice_for(map, m.tile_size, m.eta));
   const Lattice& lattice = *m.lattice;
 
   // Tile lines start just outside the map so that the outer walls lie inside the cores.

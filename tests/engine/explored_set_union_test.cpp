@@ -5,6 +5,7 @@
 // with collinear overlapping edges on the tile edge x = 12 came out as 0.18 m². Boost is used
 // here only to read the recorded WKT and to show the old failure.
 #include "../../engine/src/explored_set_lattice.h"
+#include "dcv/engine/explored_set.h"
 
 // The recorded operands were produced and checked without Boost's integer rescaling.
 #define BOOST_GEOMETRY_NO_ROBUSTNESS
@@ -140,6 +141,29 @@ TEST(ExploredSetLattice, UnionOfTwoSquaresHasTheClosedFormArea) {
   EXPECT_NEAR(lattice.area(union_of(a, b, lattice)), 1.75, 1e-12);
   EXPECT_NEAR(lattice.area(intersection_of(a, b)), 0.25, 1e-12);
   EXPECT_NEAR(lattice.area(difference_of(a, b)), 0.75, 1e-12);
+}
+
+PolygonMap square(double side) {
+  PolygonMap map;
+  map.boundary = {{0, 0}, {side, 0}, {side, side}, {0, side}};
+  return map;
+}
+
+// A 200 km square would need 4.4e9 tiles of 3 m: the tiles grow instead (≤ 512 a side), and
+// the area is still exact.
+TEST(ExploredSetLattice, LargeMapsGetLargerTilesNotMoreOfThem) {
+  const ExploredSet s(square(2e5));
+  EXPECT_LE(s.tile_count(), 520u * 520u);
+  EXPECT_NEAR(s.free_area(), 4e10, 1e-6);
+  EXPECT_EQ(explored_set_limit_violation(square(2e5)), "");
+}
+
+// A map whose thinnest feature is 1e-100 m cannot be put on a lattice fine enough for its
+// wall margin within the exact range: that is reported before a run, not thrown during it.
+TEST(ExploredSetLattice, MapsTooFineForTheLatticeAreReported) {
+  EXPECT_NE(explored_set_limit_violation(square(1e-100)), "");
+  EXPECT_THROW(ExploredSet{square(1e-100)}, std::invalid_argument);
+  EXPECT_EQ(explored_set_limit_violation(square(15)), "");
 }
 
 }  // namespace

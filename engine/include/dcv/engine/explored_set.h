@@ -49,13 +49,22 @@ struct ExploredPolygon {
 
 struct ExploredSetOptions {
   /// Side of the square tiles, m. An update touches the tiles its polygon's bounding box
-  /// overlaps; 2–4 m suits a sensing range of 1–2 m (see docs/explored-set.md).
+  /// overlaps; 2–4 m suits a sensing range of 1–2 m (see docs/explored-set.md). Raised to
+  /// (map extent)/kMaxTilesPerSide on maps larger than 512 tiles a side.
   double tile_size = 3.0;
   /// η, m: how far wall edges of sensed polygons are pushed into the obstacle. 0 selects
   /// min(1e-7 m, 1e-3 · thinnest feature of Q) (thinnest feature = the smallest distance
   /// between two boundary segments that share no vertex: wall thickness, corridor width).
   double wall_margin = 0.0;
 };
+
+/// Tiles along a side of the map at most: a larger map gets larger tiles.
+inline constexpr double kMaxTilesPerSide = 512.0;
+
+/// Why `map` cannot be represented by an ExploredSet (its coordinates, relative to its
+/// thinnest feature, exceed the lattice's exact range), or "" if it can. Run commands check
+/// this before a run so that such a map is bad input, not an internal error.
+std::string explored_set_limit_violation(const PolygonMap& map, ExploredSetOptions options = {});
 
 /// The explored set S of one map (section 4.1). A value type: copying takes a snapshot.
 class ExploredSet {
