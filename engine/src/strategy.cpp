@@ -2,6 +2,7 @@
 #include "dcv/engine/strategy.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -50,7 +51,13 @@ Command Strategy::command(const WorldView& view, std::size_t i) const {
   if (!finite(c.target) || !finite(c.step) || !finite(c.velocity_direction) ||
       !finite(c.gradient) || !std::isfinite(c.gradient_norm) || !std::isfinite(c.H) ||
       !std::isfinite(c.heading)) {
-    throw std::logic_error("Strategy::command: " + name() + " produced a non-finite command");
+    std::ostringstream msg;
+    msg.precision(17);
+    msg << "Strategy::command: " << name() << " produced a non-finite command for robot " << i
+        << " at (" << p.x << ", " << p.y << "): target (" << c.target.x << ", " << c.target.y
+        << "), gradient norm " << c.gradient_norm << ", H " << c.H << ", heading " << c.heading
+        << ", frontier length " << c.frontier_length;
+    throw std::logic_error(msg.str());
   }
   return c;
 }

@@ -33,6 +33,12 @@ Command centroid_command(const StarDomain& domain, const Density& density,
   return c;
 }
 
+bool has_reachable_share(const WorldView& view, std::size_t i) {
+  const WorldSnapshot& snapshot = view.snapshot();
+  return !snapshot.share(i).empty() &&
+         std::isfinite(snapshot.share_field(i).distance(view.position(i)));
+}
+
 Command fallback_command(const WorldView& view, std::size_t i,
                          const StrategyParameters& parameters) {
   const StarDomain domain =
@@ -60,8 +66,7 @@ CentroidalDisCoverage::CentroidalDisCoverage(StrategyParameters parameters)
 
 Command CentroidalDisCoverage::do_command(const WorldView& view, std::size_t i) const {
   const WorldSnapshot& snapshot = view.snapshot();
-  const FrontierShare& share = snapshot.share(i);
-  if (share.empty()) return fallback_command(view, i, parameters_);
+  if (!has_reachable_share(view, i)) return fallback_command(view, i, parameters_);
   const SegmentDistanceField& field = snapshot.share_field(i);
   const DistanceFunction distance = [&field](Vec2 q) { return field.distance(q); };
   const StarDomain domain = centroidal_domain(view, i, parameters_.integration_range, parameters_);
@@ -74,7 +79,7 @@ Command CentroidalDisCoverage::do_command(const WorldView& view, std::size_t i) 
     c = centroid_command(domain, density, parameters_.quadrature, view.heading(i));
   }
   c.mode = RobotMode::kExplore;
-  c.frontier_length = share.length;
+  c.frontier_length = snapshot.share(i).length;
   return c;
 }
 

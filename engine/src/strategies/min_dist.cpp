@@ -18,14 +18,12 @@ Command MinDistStrategy::do_command(const WorldView& view, std::size_t i) const 
   if (share.empty()) return fallback_command(view, i, parameters_);
   const Vec2 p = view.position(i);
   const SegmentDistance nearest = snapshot.share_field(i).query(p);
+  // A share no path reaches: the fallback law (has_reachable_share).
+  if (!std::isfinite(nearest.distance)) return fallback_command(view, i, parameters_);
   Command c;
   c.mode = RobotMode::kExplore;
   c.frontier_length = share.length;
   c.heading = view.heading(i);
-  if (!std::isfinite(nearest.distance)) {  // share not reachable: stay (no path exists)
-    c.target = p;
-    return c;
-  }
   c.target = nearest.nearest;
   c.H = nearest.distance;
   const Vec2 leg = nearest.first_waypoint - p;

@@ -184,7 +184,7 @@ OrientationDisCoverage::OrientationDisCoverage(StrategyParameters parameters)
 Command OrientationDisCoverage::do_command(const WorldView& view, std::size_t i) const {
   const WorldSnapshot& snapshot = view.snapshot();
   const FrontierShare& share = snapshot.share(i);
-  if (share.empty()) return fallback_command(view, i, parameters_);
+  if (!has_reachable_share(view, i)) return fallback_command(view, i, parameters_);
   const Vec2 p = view.position(i);
   const HeadingObjective objective(view, i, parameters_);
   const double delta0 = view.heading(i);

@@ -40,6 +40,12 @@ class FallbackStrategy final : public Strategy {
 Command fallback_command(const WorldView& view, std::size_t i,
                          const StrategyParameters& parameters);
 
+/// Robot i has frontier in its cell that it can reach: s̃_i ≠ ∅ and d_g(p_i, s̃_i) < ∞. A
+/// share that no path reaches (behind a gap narrower than 2ε on a grid map, where Q_ε splits)
+/// gives the robot nothing to move to; it then takes the fallback law like an unemployed
+/// robot (section 4.2.5) instead of an infinite objective.
+bool has_reachable_share(const WorldView& view, std::size_t i);
+
 /// Centroidal search-based DisCoverage: convex maps, objective (4.1) with gradient (4.7) on
 /// the r̄-limited Voronoi cell V_{i,r̄} (4.2); any map, objective (4.22) with gradient (4.23)
 /// on V*ε_{i,r̄} (4.21) ∩ V_i (domains.h). Density (4.5) with d_g(·, s̃_i) from the
