@@ -51,7 +51,7 @@ class PolarIntegrand {
   PolarIntegrand(const StarDomain& d, const Density& phi) : d_(d), phi_(phi) {}
   Vec4 operator()(int sector, double theta, double s) const {
     const auto& sec = d_.sectors[static_cast<std::size_t>(sector)];
-    const double r = radial_distance(sec.bound, d_.center, theta);
+    const double r = sector_radius(sec, d_.center, theta);
     if (std::isinf(r)) throw std::invalid_argument("weighted_moments: domain is unbounded");
     const Vec2 u{std::cos(theta), std::sin(theta)};
     const double t = s * r;

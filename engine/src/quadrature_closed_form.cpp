@@ -29,7 +29,7 @@ double radius_scale(const StarDomain& domain, const char* where) {
       const double th = j == 4 ? s.theta_end
                                : std::min(s.theta_end,
                                           s.theta_begin + (s.theta_end - s.theta_begin) * j / 4.0);
-      const double r = radial_distance(s.bound, domain.center, th);
+      const double r = sector_radius(s, domain.center, th);
       if (std::isinf(r)) {
         std::ostringstream msg;
         msg.precision(17);
@@ -94,7 +94,7 @@ WeightedMoments constant_density_moments(const StarDomain& domain, double c) {
       default: {
         // t-integral in closed form, θ by adaptive Gauss–Kronrod.
         auto f = [&](double th) {
-          const double r = radial_distance(s.bound, p, th);
+          const double r = sector_radius(s, p, th);
           const double r2 = r * r, r3 = r2 * r;
           return std::array<double, 4>{0.5 * r2, r3 / 3.0 * std::cos(th), r3 / 3.0 * std::sin(th),
                                        0.25 * r2 * r2};

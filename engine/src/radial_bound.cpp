@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -37,6 +38,13 @@ double radial_distance(const RadialBound& bound, Vec2 p, double theta) {
     }
   }
   return kInf;
+}
+
+double sector_radius(const StarSector& sector, Vec2 p, double theta) {
+  const double t = radial_distance(sector.bound, p, theta);
+  if (std::isfinite(t) || sector.bound.kind != RadialBound::Kind::kDiskEntry) return t;
+  const Vec2 w = sector.bound.c - p;
+  return std::sqrt(std::max(0.0, dot(w, w) - sector.bound.r * sector.bound.r));
 }
 
 }  // namespace dcv

@@ -74,6 +74,28 @@ TEST(Quadrature, SectorClosedAtADiskTangencyIsIntegrable) {
   EXPECT_NEAR(adaptive.mass, reference, 1e-6 * reference);
 }
 
+// A kDiskEntry sector 9e-6 rad wide right next to the tangency (the fallback domain of a robot
+// on a grid map, ε = 0.05): both ends meet the disk, yet rounding makes interior rays miss it.
+// The integrand uses the tangent distance there (sector_radius): finite moments, equal to a
+// midpoint rule of ∫ ρ²/2 dθ with the same radius.
+TEST(Quadrature, SectorInsideTheRoundingZoneOfATangencyIsFinite) {
+  const Vec2 p{5.7938875174970228, 0.94111429973079175};
+  const StarSector s{0.014650248862516604, 0.014659100474186827,
+                     RadialBound::disk_entry({6.4000000000000004, 1}, 0.050000000000000003)};
+  const StarDomain d{p, {s}};
+  double reference = 0.0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const double rho = sector_radius(s, p, s.theta_begin + (s.theta_end - s.theta_begin) * (k + 0.5) / n);
+    ASSERT_TRUE(std::isfinite(rho));
+    reference += 0.5 * rho * rho * (s.theta_end - s.theta_begin) / n;
+  }
+  const WeightedMoments m = weighted_moments(d, ConstantDensity(1.0));
+  ASSERT_TRUE(std::isfinite(m.mass));
+  ASSERT_TRUE(std::isfinite(m.polar_moment));
+  EXPECT_NEAR(m.mass, reference, 1e-6 * reference);
+}
+
 TEST(Quadrature, HalfDiskCentroidIsFourROverThreePiFromTheWall) {
   // Robot on the wall y = 0: it sees the upper half-disk only (one circle sector).
   const double r = 1.3;

@@ -14,17 +14,6 @@ namespace {
 
 constexpr double kSwitchTolerance = 1e-12;  // rad
 
-/// ρ of the sector's bound at θ. At the end of a kDiskEntry sector that stops where the ray
-/// becomes tangent to the ε-disk (a window of V*ε), rounding can make the ray miss the disk
-/// (ρ = +∞) within ~1e-8 rad of the end: there the tangent distance √(|c − p|² − ε²), the
-/// limit of the entry distance, is used instead.
-double sector_radius(const StarSector& s, Vec2 p, double theta) {
-  const double t = radial_distance(s.bound, p, theta);
-  if (std::isfinite(t) || s.bound.kind != RadialBound::Kind::kDiskEntry) return t;
-  const Vec2 w = s.bound.c - p;
-  return std::sqrt(std::max(0.0, dot(w, w) - s.bound.r * s.bound.r));
-}
-
 /// Active anchor (index into `anchors`, −1 for none) along direction θ of sector `s`.
 int active_anchor(const GeodesicVoronoi& voronoi, int i,
                   const std::vector<VoronoiAnchor>& anchors, const StarSector& s, Vec2 p,

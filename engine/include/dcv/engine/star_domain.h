@@ -62,4 +62,11 @@ struct StarDomain {
 /// ρ of one bound along direction θ from p; +∞ where the ray never meets the curve.
 double radial_distance(const RadialBound& bound, Vec2 p, double theta);
 
+/// ρ of a sector's bound at θ, for integrating over the sector. A kDiskEntry sector of V*ε may
+/// stop where the ray becomes tangent to the ε-disk; near that end (and, for a sector only
+/// ~1e-5 rad wide next to the tangency, inside it) rounding can make the ray miss the disk
+/// (ρ = +∞): there the tangent distance √(|c − p|² − ε²), the limit of the entry distance, is
+/// used. Otherwise radial_distance.
+double sector_radius(const StarSector& sector, Vec2 p, double theta);
+
 }  // namespace dcv
