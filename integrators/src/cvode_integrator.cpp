@@ -6,6 +6,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <exception>
 #include <utility>
 #include <stdexcept>
@@ -34,8 +35,9 @@ using SolverPtr = std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, Sol
 using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
 
 std::string flag_text(int flag) {
-  const char* name = CVodeGetReturnFlagName(flag);
+  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS, ours to free
   std::string s = name ? name : "CV_UNKNOWN";
+  std::free(name);
   return s + " (" + std::to_string(flag) + ")";
 }
 
