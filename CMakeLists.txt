@@ -11,9 +11,11 @@ endif()
 option(DCV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(DCV_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DCV_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(DCV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (docs/testing.md)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DcvWarnings)
+include(DcvSanitizers)
 
 # CGAL 5.5 is header-only; keep it from forcing its own build type.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
