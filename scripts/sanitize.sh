@@ -23,7 +23,8 @@ subset_exclude='^integrators\.(RealMaps\.'
 subset_exclude+='|Scenario\.(PassageTwoRobotsStallsAboveNRobotBoundAndCompletesBelow|ContinuousRunIsDeterministic)'
 subset_exclude+='|Strategies/TurtleBotDiscrete\.'
 subset_exclude+='|Strategies/FourRoomsContinuousEachStrategy\.ThreeRobotsShortHorizon/(centroidal|orientation)'
-subset_exclude+='|Library/FormerSolverFailures\.Explore/four_rooms_)'
+subset_exclude+='|Library/FormerSolverFailures\.Explore/four_rooms_'
+subset_exclude+='|Runs/ClosedLoopStress\.[A-Za-z]+/continuous)'
 
 mode=${CI:+subset}
 mode=${mode:-all}

@@ -50,6 +50,7 @@ dcv_add_test_suite(dcv_integrators_tests
     integrators/dynamics_test.cpp
     integrators/scenario_test.cpp
     integrators/real_maps_test.cpp
+    integrators/closed_loop_stress_test.cpp
   LIBS dcv::integrators)
 
 dcv_add_test_suite(dcv_analysis_tests

@@ -124,8 +124,9 @@ double separatrix_threshold(const RunConfig& config) {
 }  // namespace
 
 ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indices,
-                                 const std::vector<Vec2>& starts) {
-  detail::ExplorationLoop loop(config, indices);
+                                 const std::vector<Vec2>& starts,
+                                 const MappingUpdateObserver& observer) {
+  detail::ExplorationLoop loop(config, indices, observer);
   const DynamicsKind dynamics = config.dynamics;
   // State layout: state_stride(dynamics) numbers per robot (exploration.h).
   std::vector<double> x =
@@ -154,7 +155,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     return loop.finish(t, status, std::move(message), p);
   };
   {  // An exception here is an error of the engine (exit 1); CVODE's failures are statuses.
-    loop.sense(starts);
+    loop.sense(t, starts);
     loop.rebuild(t, starts);
     // The unicycle starts at the loop's initial heading (δ* for orientation, else 0).
     x = initial_state(dynamics, starts, loop.headings());
@@ -182,7 +183,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     const auto end_segment = [&](double t_end, const std::vector<int>& fired,
                                  double initial_step, const char* kind = "separatrix") {
       std::vector<Vec2> p = state_positions(dynamics, x);
-      loop.sense(p);
+      loop.sense(t_end, p);
       for (const int i : fired) {
         const auto k = static_cast<std::size_t>(i);
         p[k] = loop.perturb(t_end, k, p[k], kind);
@@ -272,7 +273,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
           std::max(1, static_cast<int>(std::ceil(path / config.solver.mapping_spacing)));
       for (int k = 1; k < pieces; ++k) {
         const double tk = t0 + (t1 - t0) * k / pieces;
-        loop.sense(state_positions(dynamics, integrator.interpolate(tk)));
+        loop.sense(tk, state_positions(dynamics, integrator.interpolate(tk)));
       }
       x = integrator.state();
       // The next segment starts at twice the step just taken (the error test shrinks it

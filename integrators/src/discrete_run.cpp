@@ -8,8 +8,9 @@
 namespace dcv {
 
 ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indices,
-                               const std::vector<Vec2>& starts) {
-  detail::ExplorationLoop loop(config, indices);
+                               const std::vector<Vec2>& starts,
+                               const MappingUpdateObserver& observer) {
+  detail::ExplorationLoop loop(config, indices, observer);
   // Static coverage (section 3.1): its equilibria are the goal, never perturbed.
   const bool coverage = is_coverage(config.strategy);
   std::vector<Vec2> p = starts;
@@ -22,7 +23,7 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
     }
   };
   {  // An exception here is an error of the engine (exit 1), never a run status.
-    loop.sense(p);
+    loop.sense(t, p);
     loop.rebuild(t, p);
     loop.sample(t, p);
     while (true) {
@@ -30,7 +31,7 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
       if (loop.stalled(t)) {
         if (const auto kicked = loop.stall_kick(t); !kicked.empty()) {
           for (const std::size_t i : kicked) p[i] = loop.perturb(t, i, p[i], "stall_perturbation");
-          loop.sense(p);
+          loop.sense(t, p);
           loop.rebuild(t, p);
           continue;
         }
@@ -65,7 +66,7 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
         const double s = static_cast<double>(k) / pieces;
         std::vector<Vec2> q(p.size());
         for (std::size_t i = 0; i < p.size(); ++i) q[i] = p[i] + s * (next[i] - p[i]);
-        loop.sense(q);
+        loop.sense(t + s, q);
       }
       p = std::move(next);
       t += 1.0;
@@ -80,9 +81,10 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
 }
 
 ExplorationResult run_exploration(const RunConfig& config, const MapIndices& indices,
-                                  const std::vector<Vec2>& starts) {
-  return config.time == TimeMode::kDiscrete ? run_discrete(config, indices, starts)
-                                            : run_continuous(config, indices, starts);
+                                  const std::vector<Vec2>& starts,
+                                  const MappingUpdateObserver& observer) {
+  return config.time == TimeMode::kDiscrete ? run_discrete(config, indices, starts, observer)
+                                            : run_continuous(config, indices, starts, observer);
 }
 
 }  // namespace dcv

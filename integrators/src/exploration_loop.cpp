@@ -17,15 +17,17 @@ std::string fraction_name(double f) {
 
 }  // namespace
 
-ExplorationLoop::ExplorationLoop(const RunConfig& config, const MapIndices& indices)
+ExplorationLoop::ExplorationLoop(const RunConfig& config, const MapIndices& indices,
+                                 MappingUpdateObserver observer)
     : config_(config),
       indices_(indices),
+      observer_(std::move(observer)),
       strategy_(make_strategy(strategy_type(config.strategy), strategy_parameters(config))),
       control_(control_settings(config)),
       explored_(indices.map()),
       rng_(config.seed) {}
 
-void ExplorationLoop::sense(const std::vector<Vec2>& positions) {
+void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
   // A robot that has moved less than mapping_spacing/100 since it last sensed is not sensed
   // again: its new polygon would differ from the last one by slivers, and unions of nearly
   // identical polygons are the slowest case of the overlay (a converged coverage run spent
@@ -39,6 +41,7 @@ void ExplorationLoop::sense(const std::vector<Vec2>& positions) {
                                                                    config_.sagitta));
     last_sensed_[i] = p;
     ++trace_.solver.mapping_updates;
+    if (observer_) observer_(MappingUpdate{t, i, p, explored_});
   }
 }
 

@@ -15,7 +15,8 @@ namespace dcv::detail {
 
 class ExplorationLoop {
  public:
-  ExplorationLoop(const RunConfig& config, const MapIndices& indices);
+  ExplorationLoop(const RunConfig& config, const MapIndices& indices,
+                  MappingUpdateObserver observer = {});
 
   const RunConfig& config() const { return config_; }
   const MapIndices& indices() const { return indices_; }
@@ -26,8 +27,9 @@ class ExplorationLoop {
   const std::vector<double>& headings() const { return headings_; }
 
   /// S ← S ∪ V*_r(p_i) for every robot (Def. 2.11, sagitta from the config) that has moved at
-  /// least mapping_spacing/100 since it last sensed (or has never sensed).
-  void sense(const std::vector<Vec2>& positions);
+  /// least mapping_spacing/100 since it last sensed (or has never sensed); the observer
+  /// sees each update, at time t.
+  void sense(double t, const std::vector<Vec2>& positions);
   /// New snapshot at `positions` (time t): records fallback/resume switches (a share
   /// becoming empty / non-empty), milestones, updates the stall watch and the headings.
   void rebuild(double t, const std::vector<Vec2>& positions);
@@ -77,6 +79,7 @@ class ExplorationLoop {
 
   const RunConfig& config_;
   const MapIndices& indices_;
+  MappingUpdateObserver observer_;
   std::unique_ptr<Strategy> strategy_;
   ControlSettings control_;
   ExploredSet explored_;

@@ -7,6 +7,7 @@
 /// See docs/time-integration.md ("Exploration runs") and docs/run-config.md.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -143,14 +144,31 @@ struct ExplorationResult {
   std::vector<Vec2> final_positions;
 };
 
+/// One mapping update S ← S ∪ V*_r(p_i) (Def. 2.11), seen right after it was made: the time,
+/// the robot, the position it sensed from (a point of the robot's path, in Q_ε) and the
+/// explored set after the update. Valid only during the observer's call.
+struct MappingUpdate {
+  double t = 0.0;
+  std::size_t robot = 0;
+  Vec2 position{};
+  const ExploredSet& explored;
+};
+/// Called after every mapping update of a run, in the order they are made (for invariant
+/// checks in stress tests, and for logs of the updates). An exception it throws ends the run
+/// and propagates out of run_exploration.
+using MappingUpdateObserver = std::function<void(const MappingUpdate&)>;
+
 /// Runs the closed loop in config.time mode from `starts` (docs/time-integration.md).
 /// Never throws for an outcome of the algorithm: a solver or model failure ends the run
 /// with RunStatus::kSolverFailure and the trace so far. \pre validate(config) passed.
 ExplorationResult run_exploration(const RunConfig& config, const MapIndices& indices,
-                                  const std::vector<Vec2>& starts);
+                                  const std::vector<Vec2>& starts,
+                                  const MappingUpdateObserver& observer = {});
 ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indices,
-                                 const std::vector<Vec2>& starts);
+                                 const std::vector<Vec2>& starts,
+                                 const MappingUpdateObserver& observer = {});
 ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indices,
-                               const std::vector<Vec2>& starts);
+                               const std::vector<Vec2>& starts,
+                               const MappingUpdateObserver& observer = {});
 
 }  // namespace dcv
