@@ -68,6 +68,16 @@ struct CvodeIntegrator::Impl {
   SolverStatistics finished;  // counters of segments before the last re-initialisation
   std::string rhs_error;      // message of a fatal exception thrown by the model
   std::exception_ptr model_exception;  // that exception, rethrown by step()
+  std::string solver_message;  // CVODE's own text of its last error (instead of stderr)
+
+  /// CVODE's error handler: keeps the text for the step's failure message instead of
+  /// printing it (a failed step is a status of the run, recorded in the trace).
+  static void error_handler(int, const char* module, const char* function, char* message,
+                            void* user) {
+    auto* self = static_cast<Impl*>(user);
+    self->solver_message = std::string(module ? module : "CVODE") + "." +
+                           (function ? function : "") + ": " + (message ? message : "");
+  }
 
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
@@ -155,6 +165,7 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0,
   m.cvode.reset(CVodeCreate(CV_ADAMS, ctx));
   if (!m.cvode) throw std::runtime_error("CVodeCreate failed");
   check(CVodeInit(m.cvode.get(), &Impl::rhs, t0, m.y.get()), "CVodeInit");
+  check(CVodeSetErrHandlerFn(m.cvode.get(), &Impl::error_handler, &m), "CVodeSetErrHandlerFn");
   m.t = t0;
   m.configure();
 }
@@ -181,6 +192,7 @@ StepResult CvodeIntegrator::step(double t_stop) {
   check(CVodeSetStopTime(m.cvode.get(), t_stop), "CVodeSetStopTime");
   const std::vector<double> before = state();
   double t_reached = m.t;
+  m.solver_message.clear();
   const int flag = CVode(m.cvode.get(), t_stop, m.y.get(), &t_reached, CV_ONE_STEP);
   result.t = t_reached;
   // CVODE 6.4 does not always propagate a negative RHS return (seen when the failure
@@ -189,6 +201,8 @@ StepResult CvodeIntegrator::step(double t_stop) {
   if (flag < 0 || !m.rhs_error.empty()) {
     result.status = StepStatus::kFailure;
     result.message = flag < 0 ? flag_text(flag) : std::string("CV_RHSFUNC_FAIL");
+    if (flag < 0 && !m.solver_message.empty()) result.message += " (" + m.solver_message + ")";
+    m.solver_message.clear();
     if (!m.rhs_error.empty()) result.message += ": " + m.rhs_error;
     result.t = m.t;  // roll back to the last state known good
     std::copy(before.begin(), before.end(), N_VGetArrayPointer(m.y.get()));

@@ -41,6 +41,17 @@ class Throwing final : public OdeSystem {
   }
 };
 
+/// ẋ = 1 at t = 0 only: every later right-hand side is a recoverable error, so CVODE
+/// shrinks the first step until it gives up.
+class Inadmissible final : public OdeSystem {
+ public:
+  int dimension() const override { return 1; }
+  void rhs(double t, std::span<const double>, std::span<double> dx) const override {
+    if (t > 0.0) throw RecoverableRhsError("state outside the admissible set");
+    dx[0] = 1.0;
+  }
+};
+
 double run_to(CvodeIntegrator& integ, double t_end) {
   for (int guard = 0; guard < 100000; ++guard) {
     const StepResult r = integ.step(t_end);
@@ -151,6 +162,25 @@ TEST(CvodeIntegrator, ModelExceptionLeavesStepAsItselfNotAsAStatus) {
   }
   EXPECT_TRUE(thrown);
   EXPECT_LE(integ.time(), 0.5 + 1e-12);
+}
+
+// A failed step is a status with CVODE's own explanation in its message; CVODE prints
+// nothing itself (the run records the failure in its trace).
+TEST(CvodeIntegrator, FailureIsAStatusWithCvodesTextAndNothingOnStderr) {
+  Inadmissible sys;
+  const double x0[] = {0.0};
+  CvodeIntegrator integ(sys, 0.0, x0);
+  ::testing::internal::CaptureStderr();
+  StepResult r;
+  for (int i = 0; i < 1000; ++i) {
+    r = integ.step(1.0);
+    if (r.status != StepStatus::kStep) break;
+  }
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  ASSERT_EQ(r.status, StepStatus::kFailure);
+  EXPECT_EQ(printed, "");
+  EXPECT_NE(r.message.find("CVode"), std::string::npos) << r.message;
+  EXPECT_EQ(integ.time(), 0.0);
 }
 
 }  // namespace
