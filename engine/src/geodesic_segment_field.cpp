@@ -98,10 +98,11 @@ int build_boxes(const std::vector<Segment2>& segs, std::vector<int>& order, int 
 /// segment point, or (with_nodes) via a reflex vertex with its precomputed D(v). Entries come
 /// off the heap in order of length; a box's length bounds everything inside it from below,
 /// so the first accepted candidate is the cheapest accepted one — the same answer as
-/// scanning every segment.
+/// scanning every segment. Candidates longer than `cutoff` are not considered (the result
+/// is then +∞).
 template <class Accept>
 SegmentDistance SegmentDistanceField::nearest_accepted(Vec2 x, bool with_nodes,
-                                                       Accept&& accept) const {
+                                                       Accept&& accept, double cutoff) const {
   const GeodesicMap::Impl& m = map_->impl();
   std::vector<Entry> heap;
   heap.reserve(64 + (with_nodes ? m.n : 0));
@@ -122,6 +123,7 @@ SegmentDistance SegmentDistanceField::nearest_accepted(Vec2 x, bool with_nodes,
     std::pop_heap(heap.begin(), heap.end(), Later{});
     const Entry e = heap.back();
     heap.pop_back();
+    if (e.length > cutoff) break;  // every remaining entry is at least as long
     if (e.box >= 0) {
       const BoxNode& b = boxes_[e.box];
       if (b.left < 0) {
@@ -163,27 +165,39 @@ SegmentDistanceField::SegmentDistanceField(const GeodesicMap& map, std::vector<S
     boxes_.reserve(2 * segments_.size() / kLeafSize + 2);
     build_boxes(segments_, order_, 0, static_cast<int>(segments_.size()), boxes_);
   }
-  // Straight part: for every reflex vertex w, the shortest visible straight connection to a
-  // segment that leaves w tangentially (a path that bends at w does so).
-  std::vector<double> init(m.n, kInf);
-  std::vector<Vec2> init_target(m.n);
-  std::vector<int> init_segment(m.n, -1);
-  for (int w = 0; w < m.n; ++w) {
-    const Vec2 x = m.nodes[w];
-    const SegmentDistance c = nearest_accepted(x, false, [&](Vec2 point, int) {
-      return m.tangent(w, point) && m.vis.visible(x, point);
-    });
-    init[w] = c.distance, init_target[w] = c.nearest, init_segment[w] = c.segment;
-  }
-  // Multi-source step over the reflex graph (its all-pairs table): D(v) = min_w d(v,w)+init(w).
+  // D(v) = min_w d(v, w) + init(w) over the reflex vertices w, init(w) the shortest visible
+  // straight connection from w to a segment that leaves w tangentially (a path that bends at
+  // w does so). Most of the cost is init(w) (visibility tests of long segments), so it is
+  // computed only where it can matter: with T(v) the minimum over the vertices done so far,
+  // init(w) ≥ e(w) = |w − nearest segment point|, and T(w) < e(w) means that for every v
+  //   d(v, w) + init(w) > d(v, w) + T(w) ≥ T(v)      (T(w) = d(w, u) + init(u), triangle
+  // inequality of the shortest-path table), so w cannot change any D(v) and is skipped; the
+  // others search only up to T(w). Vertices are taken nearest the segments first, which
+  // gives small T early. Ties go to the smaller w, as a scan of every w in index order did.
   node_distance_.assign(m.n, kInf);
   node_target_.assign(m.n, Vec2{});
   node_segment_.assign(m.n, -1);
-  for (int v = 0; v < m.n; ++v) {
-    for (int w = 0; w < m.n; ++w) {
-      const double l = m.d(v, w) + init[w];
-      if (l < node_distance_[v]) {
-        node_distance_[v] = l, node_target_[v] = init_target[w], node_segment_[v] = init_segment[w];
+  std::vector<int> source(m.n, -1);
+  std::vector<std::pair<double, int>> by_bound;
+  by_bound.reserve(m.n);
+  for (int w = 0; w < m.n; ++w) {
+    const Straight e = nearest_straight(m.nodes[w]);
+    if (e.segment >= 0) by_bound.push_back({e.length, w});
+  }
+  std::sort(by_bound.begin(), by_bound.end());
+  for (const auto& [bound, w] : by_bound) {
+    if (node_distance_[w] < bound) continue;
+    const Vec2 x = m.nodes[w];
+    const double cutoff = node_distance_[w];
+    const SegmentDistance c = nearest_accepted(
+        x, false, [&](Vec2 point, int) { return m.tangent(w, point) && m.vis.visible(x, point); },
+        cutoff);
+    if (!(c.distance < kInf)) continue;
+    for (int v = 0; v < m.n; ++v) {
+      const double l = m.d(v, w) + c.distance;
+      if (l < node_distance_[v] || (l == node_distance_[v] && w < source[v])) {
+        node_distance_[v] = l, node_target_[v] = c.nearest, node_segment_[v] = c.segment;
+        source[v] = w;
       }
     }
   }

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <type_traits>
 #include <utility>
 
 #include "dcv/maps/exact_orientation.h"
@@ -104,7 +106,13 @@ void SegmentVisibility::for_cells_along(Vec2 a, Vec2 b, int margin, Visit&& visi
     }
     const int c0 = clampi(static_cast<int>(std::floor((xa - x0_) / cell_)) - margin, 0, nx_ - 1);
     const int c1 = clampi(static_cast<int>(std::floor((xb - x0_) / cell_)) + margin, 0, nx_ - 1);
-    for (int c = c0; c <= c1; ++c) visit(r * nx_ + c);
+    for (int c = c0; c <= c1; ++c) {
+      if constexpr (std::is_same_v<decltype(visit(0)), bool>) {
+        if (visit(r * nx_ + c)) return;  // the visitor asked to stop
+      } else {
+        visit(r * nx_ + c);
+      }
+    }
   }
 }
 
@@ -138,29 +146,40 @@ bool SegmentVisibility::tangent_at(int k, Vec2 x) const {
 
 bool SegmentVisibility::visible(Vec2 p, Vec2 q) const {
   if (p == q) return true;
-  bool blocked = false;
-  // Collect candidate edges once (an edge may be binned in several cells).
-  std::vector<int> edges;
-  edges.reserve(64);
-  for_cells_along(p, q, 0, [&](int cell) {
-    edges.insert(edges.end(), cell_edges_.begin() + cell_start_[cell],
-                 cell_edges_.begin() + cell_start_[cell + 1]);
-  });
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  for (int e : edges) {
+  // An edge binned in several cells along [p, q] is tested once: a per-thread stamp per
+  // edge marks the edges seen in this query (collecting, sorting and deduplicating the
+  // candidates instead was 40 % of a run on a 3000-vertex map; testing repeats was 15 %
+  // slower on the four-room map, whose long walls lie in many cells).
+  thread_local std::vector<std::uint32_t> stamp;
+  thread_local std::uint32_t generation = 0;
+  if (stamp.size() < vertices_.size()) stamp.resize(vertices_.size(), 0);
+  if (++generation == 0) {  // wrapped around: forget every old mark
+    std::fill(stamp.begin(), stamp.end(), 0);
+    generation = 1;
+  }
+  const auto blocks = [&](int e) {
+    if (stamp[e] == generation) return false;  // tested already in this query
+    stamp[e] = generation;
     const Vec2 a = vertices_[e].p, b = vertices_[vertices_[e].next].p;
     const int o1 = orient(p, q, a), o2 = orient(p, q, b);
-    if (o1 == o2 && o1 != 0) continue;  // edge strictly on one side of the line pq
+    if (o1 == o2 && o1 != 0) return false;  // edge strictly on one side of the line pq
     const int o3 = orient(a, b, p), o4 = orient(a, b, q);
-    if (o1 * o2 < 0 && o3 * o4 < 0) { blocked = true; break; }  // proper crossing
+    if (o1 * o2 < 0 && o3 * o4 < 0) return true;  // proper crossing
     // The segment meets vertex a (its own edge e represents it): it must pass through
     // a free cone there. Vertex b is handled by the edge that starts at b.
-    if (o1 == 0 && between(p, a, q) && !vertex_passable(e, p, q)) { blocked = true; break; }
+    if (o1 == 0 && between(p, a, q) && !vertex_passable(e, p, q)) return true;
     // An endpoint inside the edge: the other endpoint must lie on the free (left) side.
-    if (o3 == 0 && strictly_between(a, p, b) && o4 < 0) { blocked = true; break; }
-    if (o4 == 0 && strictly_between(a, q, b) && o3 < 0) { blocked = true; break; }
-  }
+    if (o3 == 0 && strictly_between(a, p, b) && o4 < 0) return true;
+    if (o4 == 0 && strictly_between(a, q, b) && o3 < 0) return true;
+    return false;
+  };
+  bool blocked = false;
+  for_cells_along(p, q, 0, [&](int cell) {
+    for (int k = cell_start_[cell]; !blocked && k < cell_start_[cell + 1]; ++k) {
+      blocked = blocks(cell_edges_[k]);
+    }
+    return blocked;
+  });
   return !blocked;
 }
 

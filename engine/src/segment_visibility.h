@@ -46,6 +46,8 @@ class SegmentVisibility {
  private:
   bool cone_contains(int occurrence, Vec2 x) const;
   bool vertex_passable(int occurrence, Vec2 p, Vec2 q) const;
+  /// Visits the cells the segment [a, b] may meet (widened by `margin` cells), row by row;
+  /// a visitor returning bool stops the walk by returning true.
   template <class Visit>
   void for_cells_along(Vec2 a, Vec2 b, int margin, Visit&& visit) const;
 

@@ -45,18 +45,20 @@ ControlSettings control_settings(const RunConfig& c) {
   ControlSettings s{c.dynamics,  c.speed,     c.gain, c.max_speed, c.unicycle,
                     c.double_integrator, c.epsilon};
   if (c.strategy == StrategyKind::kOrientation && c.time == TimeMode::kContinuous) {
-    s.heading_slowdown = c.integration_range;
+    s.wall_slide_distance = c.integration_range;
   }
   return s;
 }
 
-Vec2 reference_velocity(const Command& command, Vec2 p, const ControlSettings& control) {
+Vec2 reference_velocity(const Command& command, Vec2 p, const ControlSettings& control,
+                        const PolygonMap& map) {
   const bool state_carrying = control.dynamics == DynamicsKind::kUnicycle ||
                               control.dynamics == DynamicsKind::kDoubleIntegrator;
   const Vec2 v = state_carrying ? normalised_velocity(command, control.speed)
                                 : control_velocity(command, control);
-  if (control.heading_slowdown > 0.0 && command.mode == RobotMode::kExplore) {
-    return std::min(1.0, distance(command.target, p) / control.heading_slowdown) * v;
+  if (control.wall_slide_distance > 0.0 && command.mode == RobotMode::kExplore) {
+    return wall_sliding_velocity(v, wall_clearance(map, p, control.epsilon),
+                                 control.wall_slide_distance);
   }
   return v;
 }
@@ -199,7 +201,8 @@ void ClosedLoopModel::derivative(std::span<const double> x, const std::vector<Co
     return;
   }
   for (std::size_t i = 0; i < cmds.size(); ++i) {
-    const Vec2 v = reference_velocity(cmds[i], {x[2 * i], x[2 * i + 1]}, control_);
+    const Vec2 v = reference_velocity(cmds[i], {x[2 * i], x[2 * i + 1]}, control_,
+                                      snapshot_->indices().map());
     dxdt[2 * i] = v.x;
     dxdt[2 * i + 1] = v.y;
   }
@@ -212,7 +215,7 @@ void ClosedLoopModel::state_rhs(std::span<const double> x, const std::vector<Com
   for (std::size_t i = 0; i < cmds.size(); ++i) {
     const std::size_t k = stride * i;
     const Vec2 p{x[k], x[k + 1]};
-    const Vec2 w = reference_velocity(cmds[i], p, control_);
+    const Vec2 w = reference_velocity(cmds[i], p, control_, map);
     const WallClearance wall = wall_clearance(map, p, control_.epsilon);
     if (control_.dynamics == DynamicsKind::kUnicycle) {
       // (4.38): ṗ = v(cos δ, sin δ), δ̇ = ω.

@@ -52,6 +52,12 @@ WallClearance wall_clearance(const PolygonMap& map, Vec2 p, double epsilon) {
   return w;
 }
 
+Vec2 wall_sliding_velocity(Vec2 w, const WallClearance& wall, double distance) {
+  const double approach = -dot(w, wall.normal);
+  const double allowed = norm(w) * std::max(wall.clearance, 0.0) / distance;
+  return approach > allowed ? w + (approach - allowed) * wall.normal : w;
+}
+
 UnicycleInput unicycle_input(Vec2 reference_velocity, double heading, const WallClearance& wall,
                              const UnicycleGains& gains) {
   const double speed = norm(reference_velocity);

@@ -131,6 +131,27 @@ TEST(RobotDynamics, UnicycleBarrierSlowsTowardAWall) {
   EXPECT_NEAR(unicycle_input(Vec2{0.2, 0.0}, 0.0, wall, gains).v, 0.2, 1e-15);
 }
 
+// The continuous orientation law near ∂Q_ε (wall below the robot, n = (0, 1), slide distance
+// r̄ = 0.3): unchanged beyond r̄; at 45° into the wall with clearance c the approach is capped
+// at v·c/r̄ and the tangential part kept; on ∂Q_ε (c = 0) only the tangential part is left,
+// v·sin 45°; moving away from or along the wall is never changed.
+TEST(RobotDynamics, WallSlidingVelocityKeepsTheTangentialPartAndCapsTheApproach) {
+  const double v = 0.2, rbar = 0.3, s = std::sqrt(0.5);
+  const Vec2 down_right{v * s, -v * s};
+  const auto slide = [&](Vec2 w, double c) { return wall_sliding_velocity(w, {c, {0.0, 1.0}}, rbar); };
+  EXPECT_EQ(slide(down_right, 0.3).x, down_right.x);
+  EXPECT_EQ(slide(down_right, 0.3).y, down_right.y);
+  const Vec2 near = slide(down_right, 0.1);
+  EXPECT_NEAR(near.x, v * s, 1e-15);
+  EXPECT_NEAR(near.y, -v * 0.1 / rbar, 1e-15);
+  const Vec2 on = slide(down_right, 0.0);
+  EXPECT_NEAR(on.x, v * s, 1e-15);
+  EXPECT_NEAR(on.y, 0.0, 1e-15);
+  EXPECT_NEAR(slide(Vec2{0.0, -v}, -0.01).y, 0.0, 1e-15);  // outside Q_ε: no approach at all
+  EXPECT_EQ(slide(Vec2{0.0, v}, 0.0).y, v);
+  EXPECT_EQ(slide(Vec2{v, 0.0}, 0.0).x, v);
+}
+
 // From rest with w = (0.2, 0): unsaturated (k_d·0.2 = 0.4 ≤ a_max = 0.5) ṗ = 0.2(1 − e^{−2t});
 // with a_max = 0.1 the acceleration saturates until ‖w − ṗ‖ = a_max/k_d = 0.05 (t = 1.5 s),
 // then ṗ = 0.2 − 0.05·e^{−2(t − 1.5)}. The speed never exceeds v = 0.2.

@@ -13,6 +13,7 @@
 /// Points are expected in the closure of Q. A point outside Q gets no guarantee; if no path
 /// is found, distances are +∞.
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -138,7 +139,8 @@ class SegmentDistanceField {
   };
   Straight nearest_straight(Vec2 x) const;
   template <class Accept>
-  SegmentDistance nearest_accepted(Vec2 x, bool with_nodes, Accept&& accept) const;
+  SegmentDistance nearest_accepted(Vec2 x, bool with_nodes, Accept&& accept,
+                                   double cutoff = std::numeric_limits<double>::infinity()) const;
 
   const GeodesicMap* map_;
   std::vector<Segment2> segments_;

@@ -37,11 +37,12 @@ struct ControlSettings {
   UnicycleGains unicycle{};                    ///< kUnicycle: k_ω, ω_max
   DoubleIntegratorGains double_integrator{};   ///< kDoubleIntegrator: k_d, a_max
   double epsilon = 0.0;    ///< ε of Q_ε, for the wall terms of robot_dynamics.h
-  /// Orientation in continuous time: the heading law (4.44) ṗ = v·u(δ*) is scaled by
-  /// min(1, ρ/heading_slowdown), ρ = ‖target − p‖ the free range ahead along δ* in Q_ε
-  /// (≤ r̄), so a robot heading at a wall or a corner slows down and never reaches ∂Q_ε
-  /// (ρ decays at most exponentially); the thesis's law would drive it out of Q. 0: off.
-  double heading_slowdown = 0.0;
+  /// Orientation in continuous time: the heading law (4.44) ṗ = v·u(δ*) would drive a robot
+  /// heading at a wall out of Q. Within wall_slide_distance (r̄) of ∂Q_ε its velocity slides
+  /// along the nearest wall (wall_sliding_velocity, robot_dynamics.h): the approach speed is
+  /// limited, the tangential part kept, so the robot never reaches ∂Q_ε and never stops
+  /// against a wall it meets at an angle. 0: off.
+  double wall_slide_distance = 0.0;
   /// Upper bound of ‖ṗ_i‖ (u_max for the single integrator, else v): bounds the path
   /// travelled in a step.
   double speed_bound() const;
@@ -49,9 +50,10 @@ struct ControlSettings {
 ControlSettings control_settings(const RunConfig& config);
 
 /// The reference velocity of robot i at p: control_velocity for the normalised and
-/// single-integrator laws, normalised_velocity for the state-carrying dynamics, scaled by
-/// the heading slow-down (ControlSettings::heading_slowdown) in explore mode.
-Vec2 reference_velocity(const Command& command, Vec2 p, const ControlSettings& control);
+/// single-integrator laws, normalised_velocity for the state-carrying dynamics, sliding along
+/// the nearest wall of `map` (ControlSettings::wall_slide_distance) in explore mode.
+Vec2 reference_velocity(const Command& command, Vec2 p, const ControlSettings& control,
+                        const PolygonMap& map);
 
 /// ṗ_i for one command: normalised_velocity (kNormalised: constant speed v toward the
 /// target, fallback law of section 5.2.2) or single_integrator_velocity (kSingleIntegrator).

@@ -24,6 +24,17 @@ struct WallClearance {
 };
 WallClearance wall_clearance(const PolygonMap& map, Vec2 p, double epsilon);
 
+/// A velocity w that slides along the nearest wall instead of entering the band of width
+/// `distance` inside ∂Q_ε: with the approach speed a = −w·n toward that wall and the clearance
+/// c, the approach component is limited to (‖w‖/distance)·max(c, 0) and the tangential
+/// component kept,
+///   w' = w + max(0, a − ‖w‖·max(c, 0)/distance)·n,
+/// so w' = w farther than `distance` from ∂Q_ε, the clearance decays at most exponentially
+/// (rate ‖w‖/distance) and p never leaves Q_ε; a robot heading at a wall or a pillar corner
+/// moves on along it at ‖w‖·sin of the angle of incidence (the continuous-time counterpart of
+/// the sliding discrete steps, docs/time-integration.md). `distance` > 0.
+Vec2 wall_sliding_velocity(Vec2 w, const WallClearance& wall, double distance);
+
 /// Gains of the unicycle's heading-tracking controller.
 struct UnicycleGains {
   double turn_rate_gain = 2.0;  ///< k_ω, 1/s
