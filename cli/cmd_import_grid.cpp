@@ -27,6 +27,7 @@ struct ImportOptions {
   std::string name;
   std::string keep = "largest";
   std::vector<double> point;
+  double min_width = 0.0;
   bool json = false;
 };
 
@@ -50,10 +51,15 @@ void add_import_grid_command(CLI::App& app) {
   cmd->add_option("--point", opt->point, "x,y of a point in the component to keep [m]")
       ->delimiter(',')
       ->expected(2);
+  cmd->add_option("--min-width", opt->min_width,
+                  "Remove free-space features narrower than this [m] (opening of the free "
+                  "cells with a square of this side, in whole cells): slits and crevices no "
+                  "robot enters; e.g. 2·ε (default 0: off)");
   cmd->add_flag("--json", opt->json, "Machine-readable summary of the written map");
   cmd->callback([opt] {
     GridImportOptions options;
     options.name = opt->name;
+    options.min_width = opt->min_width;
     if (opt->keep == "single") options.component = ComponentChoice::kRequireSingle;
     if (opt->keep == "point") {
       if (opt->point.size() != 2) throw InputError("", "--point", "required with --keep point");

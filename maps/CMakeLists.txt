@@ -7,6 +7,7 @@ add_library(dcv_maps
   src/json_input.cpp
   src/grid_read.cpp
   src/grid_trace.cpp
+  src/grid_opening.cpp
   src/generated_maps.cpp
 )
 add_library(dcv::maps ALIAS dcv_maps)

@@ -147,14 +147,29 @@ long twice_area(const std::vector<Lattice>& r) {
 
 }  // namespace
 
-PolygonMap grid_to_map(const OccupancyGrid& grid, const GridImportOptions& options,
+PolygonMap grid_to_map(const OccupancyGrid& input, const GridImportOptions& options,
                        std::vector<std::string>* notes) {
-  const std::string& file = grid.label;
-  if (grid.width <= 0 || grid.height <= 0 ||
-      grid.cells.size() != static_cast<std::size_t>(grid.width) * grid.height) {
+  const std::string& file = input.label;
+  if (input.width <= 0 || input.height <= 0 ||
+      input.cells.size() != static_cast<std::size_t>(input.width) * input.height) {
     throw InputError(file, "", "empty or inconsistent grid");
   }
-  check_grid_size(grid.width, grid.height, grid.resolution, grid.origin, file, "");
+  check_grid_size(input.width, input.height, input.resolution, input.origin, file, "");
+  const int k = opening_cells(options.min_width, input.resolution);
+  OccupancyGrid opened;
+  if (k > 1) {
+    opened = input;
+    const long removed = open_free_cells(opened, k);
+    if (notes) {
+      notes->push_back("min-width " + format_area(options.min_width) + " m (" +
+                       std::to_string(k) + " x " + std::to_string(k) + " cells): removed " +
+                       std::to_string(removed) + " free cells (" +
+                       format_area(static_cast<double>(removed) * input.resolution *
+                                   input.resolution) +
+                       " m\u00b2) in narrower features");
+    }
+  }
+  const OccupancyGrid& grid = k > 1 ? opened : input;
   std::vector<int> label;
   const std::vector<long> sizes = label_components(grid, label);
   if (sizes.empty()) throw InputError(file, "", "the grid has no free cell");

@@ -191,6 +191,31 @@ TEST(CliImportGrid, AsciiGridToMapAndBack) {
   std::filesystem::remove_all(dir);
 }
 
+// --min-width 1 at 0.5 m cells opens the free cells with 2 × 2 blocks: the one-cell slit
+// above the 4 × 3 room goes (12 free cells remain, a plain rectangle); a negative width is
+// bad input naming the flag.
+TEST(CliImportGrid, MinWidthRemovesASlitAndRejectsANegativeWidth) {
+  const auto dir = std::filesystem::temp_directory_path() / "dcv_cli_import_min_width_test";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream g(dir / "grid.txt");
+    g << "#.##\n#.##\n....\n....\n....\n";
+  }
+  const std::string grid = (dir / "grid.txt").string(), out = (dir / "grid.json").string();
+  const CliResult r = run_cli("import-grid --ascii " + grid +
+                              " --resolution 0.5 --min-width 1 --json --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["area"].get<double>(), 12 * 0.25, 1e-12);
+  EXPECT_EQ(j["vertices"], 4);
+  EXPECT_NE(r.err.find("removed 2 free cells"), std::string::npos) << r.err;
+  const CliResult bad = run_cli("import-grid --ascii " + grid +
+                                " --resolution 0.5 --min-width -1 --out " + out);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--min-width"), std::string::npos) << bad.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliImportGrid, AsciiWithoutResolutionIsBadInput) {
   const CliResult r = run_cli("import-grid --ascii tests/data/maps/README.md --out /tmp/x.json");
   EXPECT_EQ(r.exit_code, 2);

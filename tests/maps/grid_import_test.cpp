@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,46 @@ TEST(GridImport, HandMadeAsciiGridIsReproducedExactly) {
   EXPECT_EQ(m.boundary, (Ring{{0.5, 0.5}, {1.5, 0.5}, {1.5, 1.0}, {2.0, 1.0}, {2.0, 0.5}, {3.0, 0.5},
                               {3.0, 2.0}, {2.0, 2.0}, {2.0, 1.5}, {1.5, 1.5}, {1.5, 2.0}, {0.5, 2.0}}));
   EXPECT_DOUBLE_EQ(free_area(m), 3.25);
+}
+
+// Opening with k × k blocks: a free cell stays iff an all-free k × k block covers it.
+TEST(GridImport, OpeningRemovesFeaturesNarrowerThanTheBlockAndKeepsTheRest) {
+  // A 4 × 4 room (bottom) with a one-cell slit three cells deep and a two-cell-wide bay.
+  const std::string text =
+      "#.#..#\n"
+      "#.#..#\n"
+      "#.#..#\n"
+      "#....#\n"
+      "#....#\n"
+      "#....#\n"
+      "#....#\n";
+  OccupancyGrid g = parse_ascii_grid(text, "slit.txt", 1.0);
+  EXPECT_EQ(open_free_cells(g, 1), 0);  // k ≤ 1: nothing to do
+  EXPECT_EQ(open_free_cells(g, 2), 3);  // the slit; the 2-wide bay stays
+  long free_cells = 0;
+  for (const GridCell c : g.cells) free_cells += c == GridCell::kFree ? 1 : 0;
+  EXPECT_EQ(free_cells, 16 + 6);
+  OccupancyGrid wide = parse_ascii_grid(text, "slit.txt", 1.0);
+  EXPECT_EQ(open_free_cells(wide, 3), 3 + 6);  // the bay is narrower than 3 cells too
+  // Through grid_to_map: the same with min_width in metres, and a note.
+  std::vector<std::string> notes;
+  GridImportOptions options;
+  options.min_width = 0.2;  // 2 cells of 0.1 m
+  const PolygonMap m = grid_to_map(parse_ascii_grid(text, "slit.txt", 0.1), options, &notes);
+  EXPECT_NEAR(free_area(m), 22 * 0.01, 1e-12);
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes[0].find("removed 3 free cells"), std::string::npos) << notes[0];
+}
+
+TEST(GridImport, OpeningCellsRoundUpAndRejectImpossibleWidths) {
+  EXPECT_EQ(opening_cells(0.0, 0.05), 0);
+  EXPECT_EQ(opening_cells(0.1, 0.05), 2);  // 2.0000000000000004 cells in doubles
+  EXPECT_EQ(opening_cells(0.2, 0.05), 4);
+  EXPECT_EQ(opening_cells(0.11, 0.05), 3);
+  EXPECT_EQ(opening_cells(0.01, 0.05), 1);
+  EXPECT_THROW(opening_cells(-0.1, 0.05), InputError);
+  EXPECT_THROW(opening_cells(std::numeric_limits<double>::infinity(), 0.05), InputError);
+  EXPECT_THROW(opening_cells(1000.0, 0.05), InputError);  // 20000 cells
 }
 
 TEST(GridImport, InteriorObstacleBecomesAHoleAndCollinearVerticesMerge) {

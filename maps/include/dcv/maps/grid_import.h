@@ -42,7 +42,23 @@ struct GridImportOptions {
   ComponentChoice component = ComponentChoice::kLargest;
   Vec2 point{};      ///< metres, map frame; used with kContainingPoint
   std::string name;  ///< map name; empty: the file's stem
+  /// Free-space features narrower than this (m) are removed before tracing: the free cells
+  /// are opened with a k × k square, k = min_width/resolution rounded up to whole cells
+  /// (opening_cells), so a free cell stays free only if some all-free k × k block covers
+  /// it. Removes the slits, crevices and gaps of a real occupancy grid that no robot of
+  /// diameter ≥ min_width enters (docs/map-format.md, "Removing features narrower than the robots"). 0: off (the grid as it is).
+  double min_width = 0.0;
 };
+
+/// k of GridImportOptions::min_width: 0 for 0, else min_width/resolution rounded up to whole
+/// cells (a value within 1e-9 of a whole number counts as it). \throws InputError
+/// ("--min-width") unless min_width is finite and ≥ 0, or if k > 4096.
+int opening_cells(double min_width, double resolution);
+/// Morphological opening of the free cells with a k × k square (erosion, then dilation):
+/// free cells that no all-free k × k block of the grid covers become occupied. Unknown and
+/// occupied cells count as not free. Returns the number of cells removed; k ≤ 1 changes
+/// nothing. O(width·height).
+long open_free_cells(OccupancyGrid& grid, int k);
 
 /// The keys of a ROS map_server YAML file that the import uses.
 struct RosMapYaml {
