@@ -126,19 +126,40 @@ Lattice lattice_for(const PolygonMap& map, double tile_size, double eta) {
 
 }  // namespace
 
+namespace {
+
+/// The tile size and wall margin η of an explored set of `map` — one choice shared by the
+/// constructor and explored_set_limit_violation: at most kMaxTilesPerSide tiles along a side
+/// (a 200 km map with 3 m tiles would need 4e9), and η = options.wall_margin, or
+/// min(1e-7 m, 1e-3 × the map's thinnest feature).
+struct TileChoice {
+  double tile_size = 0.0;
+  double eta = 0.0;
+};
+
+TileChoice tile_choice(const PolygonMap& map, const ExploredSetOptions& options) {
+  double xmin = map.boundary.front().x, xmax = xmin, ymin = map.boundary.front().y, ymax = ymin;
+  for (Vec2 v : map.boundary) {
+    xmin = std::min(xmin, v.x);
+    xmax = std::max(xmax, v.x);
+    ymin = std::min(ymin, v.y);
+    ymax = std::max(ymax, v.y);
+  }
+  TileChoice c;
+  c.tile_size = std::max(options.tile_size, std::max(xmax - xmin, ymax - ymin) / kMaxTilesPerSide);
+  c.eta = options.wall_margin > 0.0 ? options.wall_margin
+                                    : std::min(1e-7, 1e-3 * explored::thinnest_feature(map));
+  return c;
+}
+
+}  // namespace
+
 std::string explored_set_limit_violation(const PolygonMap& map, ExploredSetOptions options) {
+  if (map.boundary.size() < 3) return "the map has no boundary";
   try {
-    double extent = 0.0;
-    for (Vec2 v : map.boundary) {
-      extent = std::max({extent, std::abs(v.x - map.boundary.front().x),
-                         std::abs(v.y - map.boundary.front().y)});
-    }
-    const double tile = std::max(options.tile_size, extent / kMaxTilesPerSide);
-    const double eta = options.wall_margin > 0.0
-                           ? options.wall_margin
-                           : std::min(1e-7, 1e-3 * explored::thinnest_feature(map));
-    if (!(eta > 0.0)) return "the map's thinnest feature is 0: walls touch";
-    (void)lattice_for(map, tile, eta);
+    const TileChoice c = tile_choice(map, options);
+    if (!(c.eta > 0.0)) return "the map's thinnest feature is 0: walls touch";
+    (void)lattice_for(map, c.tile_size, c.eta);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -250,12 +271,10 @@ ExploredSet::ExploredSet(const PolygonMap& map, ExploredSetOptions options)
     ymin = std::min(ymin, v.y);
     ymax = std::max(ymax, v.y);
   }
-  // At most kMaxTilesPerSide tiles along a side: a 200 km map with 3 m tiles would need 4e9.
-  m.tile_size = std::max(options.tile_size, std::max(xmax - xmin, ymax - ymin) / kMaxTilesPerSide);
+  const TileChoice choice = tile_choice(map, options);
+  m.tile_size = choice.tile_size;
   m.overlap = 0.01 * m.tile_size;
-  m.eta = options.wall_margin > 0.0
-              ? options.wall_margin
-              : std::min(1e-7, 1e-3 * explored::thinnest_feature(map));
+  m.eta = choice.eta;
   m.lattice = std::make_shared<Lattice>(lattice_for(map, m.tile_size, m.eta));
   const Lattice& lattice = *m.lattice;
 
