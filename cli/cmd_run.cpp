@@ -91,6 +91,13 @@ RunConfig assemble_config(const RunFlags& f) {
   if (f.t_max) c.t_max = *f.t_max;
   if (f.out) c.out = *f.out;
   if (f.svg) c.svg = *f.svg;
+  // The flags obey the same limits as the config file's keys (docs/run-config.md): the
+  // assembled config goes once more through the reader. The file's own values passed it
+  // already, so a failure here names a flag's field, e.g. "command line: t_max: …".
+  {
+    RunConfig checked;
+    apply_config_json(nlohmann::json::parse(config_to_json(c).dump()), checked, "command line");
+  }
   validate(c, f.config.empty() ? std::string("command line") : f.config);
   return c;
 }

@@ -89,6 +89,16 @@ TEST_F(HostileInput, CoordinatesNearTheLargestDoubleNameTheVertex) {
   expect_one_line_error(run_cli("run --map " + file + " --time discrete --t-max 5"), file, fault);
 }
 
+// The flags obey the config file's limits (they bypassed them before).
+TEST_F(HostileInput, HugeFlagValuesNameTheField) {
+  expect_one_line_error(
+      run_cli("run --map maps/library/convex_15x10.json --time discrete --t-max 1e308"),
+      "command line", "t_max: must be a finite number of magnitude at most 1e+07, got 1e+308");
+  expect_one_line_error(
+      run_cli("run --map maps/library/convex_15x10.json --time discrete --sigma 1e300"),
+      "command line", "sigma: must be a finite number of magnitude at most 1e+07, got 1e+300");
+}
+
 TEST_F(HostileInput, HugeOrOverflowingConfigNumbersNameTheField) {
   const std::string huge =
       write("huge_sigma.json", R"({"map": "maps/library/convex_15x10.json", "sigma": 1e308})");
