@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "dcv/analysis/range_bounds.h"
 #include "dcv/engine/contraction.h"
 #include "dcv/engine/map_geometry.h"
@@ -27,5 +29,12 @@ MapReport analyse_map(const PolygonMap& map);
 /// Fixed-point text with `digits` decimals (for human-readable output only; JSON output
 /// keeps full double precision).
 std::string fixed(double value, int digits = 3);
+
+/// JSON text for output (stdout, traces): a string that is not valid UTF-8 — a file name in
+/// another encoding — has its bad bytes replaced by U+FFFD instead of failing the command.
+template <class Json>
+std::string json_text(const Json& j, int indent = -1) {
+  return j.dump(indent, ' ', false, Json::error_handler_t::replace);
+}
 
 }  // namespace dcv::cli

@@ -117,7 +117,7 @@ void add_bounds_command(CLI::App& app) {
       }
     }
     if (opt->json) {
-      std::cout << bounds_json(map, *opt, b).dump(2) << "\n";
+      std::cout << json_text(bounds_json(map, *opt, b), 2) << "\n";
     } else {
       print_text(map, *opt, b);
     }

@@ -89,7 +89,7 @@ void add_import_grid_command(CLI::App& app) {
       const nlohmann::ordered_json j{{"out", opt->out},        {"name", map.name},
                                      {"area", free_area(map)}, {"vertices", vertices},
                                      {"obstacles", map.obstacles.size()}, {"notes", notes}};
-      std::cout << j.dump(2) << "\n";
+      std::cout << json_text(j, 2) << "\n";
       return;
     }
     std::cout << opt->out << ": wrote " << map.name << ", area " << fixed(free_area(map), 4)

@@ -72,7 +72,7 @@ void add_info_command(CLI::App& app) {
     const PolygonMap map = load_map_reporting(opt->map);
     const MapReport report = analyse_map(map);
     if (opt->json) {
-      std::cout << info_json(map, report).dump(2) << "\n";
+      std::cout << json_text(info_json(map, report), 2) << "\n";
     } else {
       print_text(map, report);
     }

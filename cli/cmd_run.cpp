@@ -96,7 +96,7 @@ RunConfig assemble_config(const RunFlags& f) {
   // already, so a failure here names a flag's field, e.g. "command line: t_max: …".
   {
     RunConfig checked;
-    apply_config_json(nlohmann::json::parse(config_to_json(c).dump()), checked, "command line");
+    apply_config_json(nlohmann::json::parse(json_text(config_to_json(c))), checked, "command line");
   }
   validate(c, f.config.empty() ? std::string("command line") : f.config);
   return c;
@@ -149,7 +149,7 @@ void run(const RunFlags& flags) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   const Trace& tr = result.trace;
   if (!config.out.empty()) {
-    write_file_atomically(config.out, trace_to_json(config, map, tr).dump(1) + "\n");
+    write_file_atomically(config.out, json_text(trace_to_json(config, map, tr), 1) + "\n");
   }
   if (!config.svg.empty()) {
     write_file_atomically(config.svg, render_svg(make_picture(map, indices, config, result)));

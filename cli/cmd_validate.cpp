@@ -64,7 +64,7 @@ void add_validate_command(CLI::App& app) {
       }
       report.push_back(std::move(entry));
     }
-    if (opt->json) std::cout << report.dump(2) << "\n";
+    if (opt->json) std::cout << json_text(report, 2) << "\n";
     if (errors.empty()) return;
     for (const std::string& e : errors) std::cerr << "discoverage: error: " << e << "\n";
     throw ExitRequest{2};

@@ -54,6 +54,23 @@ TEST(CliValidate, JsonReportsEveryFileAndKeepsExitCode) {
   EXPECT_NE(j[1]["error"].get<std::string>().find("obstacles[0]: zero area"), std::string::npos);
 }
 
+// A file name that is not valid UTF-8 (byte 0xFF) is reported with U+FFFD in the JSON, not
+// an internal error (exit 1 before).
+TEST(CliValidate, JsonWithANonUtf8FileNameReplacesTheBadByte) {
+  const auto dir = std::filesystem::temp_directory_path() / "dcv_cli_non_utf8_test";
+  std::filesystem::create_directories(dir);
+  const std::string name = (dir / "map\xff.json").string();
+  std::filesystem::copy_file(std::string(DCV_SOURCE_DIR) + "/maps/library/convex_15x10.json", name,
+                             std::filesystem::copy_options::overwrite_existing);
+  const CliResult r = run_cli("validate --json '" + name + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_TRUE(j[0]["valid"].get<bool>());
+  EXPECT_NE(r.out.find("map\xef\xbf\xbd.json"), std::string::npos) << r.out;  // U+FFFD
+  std::filesystem::remove_all(dir);
+}
+
 struct CorpusRow {
   std::string file;
   bool loads = false;
