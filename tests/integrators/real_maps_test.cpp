@@ -98,13 +98,38 @@ TEST_P(TurtleBotDiscrete, ExploresWithoutFailure) {
   if (GetParam() == StrategyKind::kCentroidal) {
     // A finding, not a defect: condition (4.30) fails on this map (r̄_max < 0: the grid's
     // 0.1 m gaps are narrower than 2ε) and the normalised discrete law settles into a
-    // 2-cycle at a local equilibrium of H with frontier left. It must not fail, and it
-    // explores most of the map first.
+    // 2-cycle at a local equilibrium of H with frontier left (a crevice near a wall, the
+    // r̄-disk truncated by the wall; see the test with r̄ ≤ ε below). It must not fail, and
+    // it explores most of the map first.
     EXPECT_NE(r.trace.status, RunStatus::kSolverFailure) << r.trace.status_message;
     EXPECT_GE(r.explored.explored_fraction(), 0.85);
   } else {
     EXPECT_EQ(r.trace.status, RunStatus::kExplored) << r.trace.status_message;
   }
+}
+
+// Continuous time, orientation: the heading slow-down parked all three robots on ∂Q_ε
+// (stalled at 0.983, t = 51.6, the free range ahead < 1e-4 m). Sliding along the nearest
+// wall (wall_sliding_velocity) explores the map (t100 = 36.4 s).
+TEST(RealMaps, TurtleBotOrientationContinuousSlidesAlongWallsAndExplores) {
+  const MapIndices indices(tb3_sandbox());
+  RunConfig c = sweep_config("tb3_sandbox", StrategyKind::kOrientation, 1);
+  c.time = TimeMode::kContinuous;
+  c.integration_range = 0.3;
+  c.epsilon = 0.1;
+  c.t_max = 200;
+  expect_explored(run(c, indices), indices, c.epsilon);
+}
+
+// Centroidal, r̄ = 0.3 > ε stalls at a local equilibrium of H: the r̄-disk truncated by a wall
+// pushes the centroid back from frontier in a crevice narrower than 2ε. With r̄ ≤ ε the
+// disk around a robot in Q_ε never meets a wall, and the run explores (discrete: t100 = 74).
+TEST(RealMaps, TurtleBotCentroidalWithIntegrationRangeWithinEpsilonExplores) {
+  const MapIndices indices(tb3_sandbox());
+  RunConfig c = sweep_config("tb3_sandbox", StrategyKind::kCentroidal, 1);
+  c.integration_range = 0.1;
+  c.epsilon = 0.1;
+  expect_explored(run(c, indices), indices, c.epsilon);
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, TurtleBotDiscrete,
