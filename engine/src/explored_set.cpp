@@ -135,6 +135,7 @@ namespace {
 struct TileChoice {
   double tile_size = 0.0;
   double eta = 0.0;
+  double xmin = 0.0, xmax = 0.0, ymin = 0.0, ymax = 0.0;  ///< bounding box of the boundary
 };
 
 TileChoice tile_choice(const PolygonMap& map, const ExploredSetOptions& options) {
@@ -146,6 +147,7 @@ TileChoice tile_choice(const PolygonMap& map, const ExploredSetOptions& options)
     ymax = std::max(ymax, v.y);
   }
   TileChoice c;
+  c.xmin = xmin, c.xmax = xmax, c.ymin = ymin, c.ymax = ymax;
   c.tile_size = std::max(options.tile_size, std::max(xmax - xmin, ymax - ymin) / kMaxTilesPerSide);
   c.eta = options.wall_margin > 0.0 ? options.wall_margin
                                     : std::min(1e-7, 1e-3 * explored::thinnest_feature(map));
@@ -264,14 +266,8 @@ ExploredSet::ExploredSet(const PolygonMap& map, ExploredSetOptions options)
   }
   if (map.boundary.size() < 3) throw std::invalid_argument("ExploredSet: map has no boundary");
   Impl& m = *impl_;
-  double xmin = map.boundary.front().x, xmax = xmin, ymin = map.boundary.front().y, ymax = ymin;
-  for (Vec2 v : map.boundary) {
-    xmin = std::min(xmin, v.x);
-    xmax = std::max(xmax, v.x);
-    ymin = std::min(ymin, v.y);
-    ymax = std::max(ymax, v.y);
-  }
   const TileChoice choice = tile_choice(map, options);
+  const double xmin = choice.xmin, xmax = choice.xmax, ymin = choice.ymin, ymax = choice.ymax;
   m.tile_size = choice.tile_size;
   m.overlap = 0.01 * m.tile_size;
   m.eta = choice.eta;
