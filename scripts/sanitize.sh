@@ -24,7 +24,7 @@ subset_exclude+='|Scenario\.(PassageTwoRobotsStallsAboveNRobotBoundAndCompletesB
 subset_exclude+='|Strategies/TurtleBotDiscrete\.'
 subset_exclude+='|Strategies/FourRoomsContinuousEachStrategy\.ThreeRobotsShortHorizon/(centroidal|orientation)'
 subset_exclude+='|Library/FormerSolverFailures\.Explore/four_rooms_'
-subset_exclude+='|Runs/ClosedLoopStress\.[A-Za-z]+/continuous)'
+subset_exclude+='|Runs/ClosedLoopStress\.(GeneratedObstacleFields/.*|[A-Za-z]+/continuous.*|LibraryMaps/discrete_eps))'
 
 mode=${CI:+subset}
 mode=${mode:-all}
