@@ -25,45 +25,171 @@ int opening_cells(double min_width, double resolution) {
   return static_cast<int>(k);
 }
 
-long open_free_cells(OccupancyGrid& grid, int k) {
-  if (k <= 1) return 0;
+namespace {
+
+/// all_free[bj·columns + bi] = the k × k block with lower-left cell (bi, bj) has only free
+/// cells (a summed-area table of the non-free cells).
+std::vector<char> all_free_blocks(const OccupancyGrid& grid, int k, int& columns, int& rows) {
   const int w = grid.width, h = grid.height;
-  // s(i, j) = number of non-free cells in [0, i) × [0, j) (summed-area table).
+  columns = std::max(0, w - k + 1);
+  rows = std::max(0, h - k + 1);
+  // s(i, j) = number of non-free cells in [0, i) × [0, j).
   std::vector<long> s(static_cast<std::size_t>(w + 1) * (h + 1), 0);
-  const auto at = [w](std::vector<long>& t, int i, int j) -> long& {
-    return t[static_cast<std::size_t>(j) * (w + 1) + i];
+  const auto at = [w, &s](int i, int j) -> long& {
+    return s[static_cast<std::size_t>(j) * (w + 1) + i];
   };
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
-      at(s, i + 1, j + 1) = at(s, i, j + 1) + at(s, i + 1, j) - at(s, i, j) +
-                            (grid.at(i, j) == GridCell::kFree ? 0 : 1);
+      at(i + 1, j + 1) = at(i, j + 1) + at(i + 1, j) - at(i, j) +
+                         (grid.at(i, j) == GridCell::kFree ? 0 : 1);
     }
   }
-  // Every all-free k × k block marks its cells (a 2-D difference table, then its prefix sum):
-  // a free cell stays free iff some all-free block covers it.
+  std::vector<char> free(static_cast<std::size_t>(columns) * rows, 0);
+  for (int j = 0; j < rows; ++j) {
+    for (int i = 0; i < columns; ++i) {
+      free[static_cast<std::size_t>(j) * columns + i] =
+          at(i + k, j + k) - at(i, j + k) - at(i + k, j) + at(i, j) == 0;
+    }
+  }
+  return free;
+}
+
+/// Marks the cells covered by the selected blocks of [bi0, bi1] × [bj0, bj1] (a 2-D
+/// difference table, then its prefix sum) and calls visit(i, j) for each covered cell.
+template <class Selected, class Visit>
+void for_covered_cells(int k, int bi0, int bi1, int bj0, int bj1, Selected selected,
+                       Visit visit) {
+  const int w = bi1 - bi0 + k, h = bj1 - bj0 + k;  // covered cells: [bi0, bi1+k) × [bj0, bj1+k)
   std::vector<long> mark(static_cast<std::size_t>(w + 1) * (h + 1), 0);
-  for (int j = 0; j + k <= h; ++j) {
-    for (int i = 0; i + k <= w; ++i) {
-      const long blocked = at(s, i + k, j + k) - at(s, i, j + k) - at(s, i + k, j) + at(s, i, j);
-      if (blocked != 0) continue;
-      ++at(mark, i, j);
-      --at(mark, i + k, j);
-      --at(mark, i, j + k);
-      ++at(mark, i + k, j + k);
+  const auto at = [w, &mark](int i, int j) -> long& {
+    return mark[static_cast<std::size_t>(j) * (w + 1) + i];
+  };
+  for (int bj = bj0; bj <= bj1; ++bj) {
+    for (int bi = bi0; bi <= bi1; ++bi) {
+      if (!selected(bi, bj)) continue;
+      const int i = bi - bi0, j = bj - bj0;
+      ++at(i, j);
+      --at(i + k, j);
+      --at(i, j + k);
+      ++at(i + k, j + k);
     }
   }
-  long removed = 0;
-  std::vector<long> row(static_cast<std::size_t>(w + 1), 0);  // column sums of mark so far
+  std::vector<long> column(static_cast<std::size_t>(w + 1), 0);  // column sums so far
   for (int j = 0; j < h; ++j) {
     long covered = 0;
     for (int i = 0; i < w; ++i) {
-      row[i] += at(mark, i, j);
-      covered += row[i];
-      GridCell& c = grid.cells[static_cast<std::size_t>(j) * w + i];
-      if (c == GridCell::kFree && covered == 0) {
-        c = GridCell::kOccupied;
-        ++removed;
+      column[i] += at(i, j);
+      covered += column[i];
+      if (covered != 0) visit(bi0 + i, bj0 + j);
+    }
+  }
+}
+
+}  // namespace
+
+long open_free_cells(OccupancyGrid& grid, int k) {
+  if (k <= 1) return 0;
+  int columns = 0, rows = 0;
+  const std::vector<char> free = all_free_blocks(grid, k, columns, rows);
+  std::vector<char> covered(grid.cells.size(), 0);
+  if (columns > 0 && rows > 0) {
+    for_covered_cells(
+        k, 0, columns - 1, 0, rows - 1,
+        [&](int bi, int bj) { return free[static_cast<std::size_t>(bj) * columns + bi] != 0; },
+        [&](int i, int j) { covered[static_cast<std::size_t>(j) * grid.width + i] = 1; });
+  }
+  long removed = 0;
+  for (std::size_t c = 0; c < grid.cells.size(); ++c) {
+    if (grid.cells[c] == GridCell::kFree && !covered[c]) {
+      grid.cells[c] = GridCell::kOccupied;
+      ++removed;
+    }
+  }
+  return removed;
+}
+
+BlockParts block_parts(const OccupancyGrid& grid, int k) {
+  BlockParts out;
+  out.k = std::max(1, k);
+  const std::vector<char> free = all_free_blocks(grid, out.k, out.columns, out.rows);
+  const int columns = out.columns, rows = out.rows;
+  out.part.assign(free.size(), -1);
+  // Label 4-adjacent all-free block positions (depth-first), and keep each part's bounding box.
+  struct Box {
+    int bi0, bi1, bj0, bj1;
+  };
+  std::vector<Box> boxes;
+  std::vector<std::size_t> stack;
+  for (std::size_t start = 0; start < free.size(); ++start) {
+    if (!free[start] || out.part[start] >= 0) continue;
+    const int id = static_cast<int>(boxes.size());
+    const int si = static_cast<int>(start % columns), sj = static_cast<int>(start / columns);
+    boxes.push_back({si, si, sj, sj});
+    out.part[start] = id;
+    stack.push_back(start);
+    while (!stack.empty()) {
+      const std::size_t b = stack.back();
+      stack.pop_back();
+      const int bi = static_cast<int>(b % columns), bj = static_cast<int>(b / columns);
+      Box& box = boxes.back();
+      box.bi0 = std::min(box.bi0, bi);
+      box.bi1 = std::max(box.bi1, bi);
+      box.bj0 = std::min(box.bj0, bj);
+      box.bj1 = std::max(box.bj1, bj);
+      const int ni[4] = {bi + 1, bi - 1, bi, bi}, nj[4] = {bj, bj, bj + 1, bj - 1};
+      for (int d = 0; d < 4; ++d) {
+        if (ni[d] < 0 || nj[d] < 0 || ni[d] >= columns || nj[d] >= rows) continue;
+        const std::size_t n = static_cast<std::size_t>(nj[d]) * columns + ni[d];
+        if (free[n] && out.part[n] < 0) {
+          out.part[n] = id;
+          stack.push_back(n);
+        }
       }
+    }
+  }
+  out.cells.assign(boxes.size(), 0);
+  for (std::size_t id = 0; id < boxes.size(); ++id) {
+    const Box& b = boxes[id];
+    for_covered_cells(
+        out.k, b.bi0, b.bi1, b.bj0, b.bj1,
+        [&](int bi, int bj) {
+          return out.part[static_cast<std::size_t>(bj) * columns + bi] == static_cast<int>(id);
+        },
+        [&](int, int) { ++out.cells[id]; });
+  }
+  return out;
+}
+
+int part_covering(const BlockParts& parts, int i, int j) {
+  int best = -1;
+  // Blocks covering (i, j) have lower-left cells in [i−k+1, i] × [j−k+1, j].
+  for (int bj = std::max(0, j - parts.k + 1); bj <= j && bj < parts.rows; ++bj) {
+    for (int bi = std::max(0, i - parts.k + 1); bi <= i && bi < parts.columns; ++bi) {
+      const int id = parts.part[static_cast<std::size_t>(bj) * parts.columns + bi];
+      if (id >= 0 && (best < 0 || parts.cells[id] > parts.cells[best] ||
+                      (parts.cells[id] == parts.cells[best] && id < best))) {
+        best = id;
+      }
+    }
+  }
+  return best;
+}
+
+long keep_block_part(OccupancyGrid& grid, const BlockParts& parts, int part) {
+  std::vector<char> covered(grid.cells.size(), 0);
+  if (parts.columns > 0 && parts.rows > 0) {
+    for_covered_cells(
+        parts.k, 0, parts.columns - 1, 0, parts.rows - 1,
+        [&](int bi, int bj) {
+          return parts.part[static_cast<std::size_t>(bj) * parts.columns + bi] == part;
+        },
+        [&](int i, int j) { covered[static_cast<std::size_t>(j) * grid.width + i] = 1; });
+  }
+  long removed = 0;
+  for (std::size_t c = 0; c < grid.cells.size(); ++c) {
+    if (grid.cells[c] == GridCell::kFree && !covered[c]) {
+      grid.cells[c] = GridCell::kOccupied;
+      ++removed;
     }
   }
   return removed;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -156,66 +157,92 @@ PolygonMap grid_to_map(const OccupancyGrid& input, const GridImportOptions& opti
   }
   check_grid_size(input.width, input.height, input.resolution, input.origin, file, "");
   const int k = opening_cells(options.min_width, input.resolution);
+  const double cell_area = input.resolution * input.resolution;
+  const auto list_areas = [&](const std::vector<long>& sizes) {
+    std::string s;
+    for (std::size_t n = 0; n < sizes.size() && n < 10; ++n) {
+      s += (n ? ", " : "") + format_area(static_cast<double>(sizes[n]) * cell_area);
+    }
+    if (sizes.size() > 10) s += ", …";
+    return s + " m\u00b2";
+  };
+  // The component (or, with min_width, the part of the k × k blocks) that becomes the map:
+  // sizes in cells, and the label of the cell containing options.point.
+  const auto choose = [&](const std::vector<long>& sizes, const char* what,
+                          const std::function<int(int, int)>& label_at) -> int {
+    switch (options.component) {
+      case ComponentChoice::kLargest:
+        return static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+      case ComponentChoice::kRequireSingle:
+        if (sizes.size() > 1) {
+          throw InputError(file, "",
+                           std::string("the free cells form ") + std::to_string(sizes.size()) +
+                               " separate " + what + " (areas " + list_areas(sizes) +
+                               "); choose one (largest, or the one containing a point)");
+        }
+        return 0;
+      case ComponentChoice::kContainingPoint: {
+        const Vec2 p = options.point;
+        const double ci = std::floor((p.x - input.origin.x) / input.resolution);
+        const double cj = std::floor((p.y - input.origin.y) / input.resolution);
+        if (!(ci >= 0 && cj >= 0 && ci < input.width && cj < input.height)) {
+          throw InputError(file, "", "point (" + format_area(p.x) + ", " + format_area(p.y) +
+                                         ") lies outside the grid");
+        }
+        const int id = label_at(static_cast<int>(ci), static_cast<int>(cj));
+        if (id < 0) {
+          throw InputError(file, "cell (" + std::to_string(static_cast<long>(ci)) + ", " +
+                                     std::to_string(static_cast<long>(cj)) + ")",
+                           std::string("the given point lies in a cell that is not free") +
+                               (k > 1 ? " or in a feature narrower than --min-width" : ""));
+        }
+        return id;
+      }
+    }
+    return 0;
+  };
   OccupancyGrid opened;
   if (k > 1) {
+    // Opening (features narrower than k cells), then one part of the k × k blocks: what a
+    // robot of width k cells reaches from the others only through a narrower neck goes too.
     opened = input;
     const long removed = open_free_cells(opened, k);
     if (notes) {
       notes->push_back("min-width " + format_area(options.min_width) + " m (" +
                        std::to_string(k) + " x " + std::to_string(k) + " cells): removed " +
                        std::to_string(removed) + " free cells (" +
-                       format_area(static_cast<double>(removed) * input.resolution *
-                                   input.resolution) +
+                       format_area(static_cast<double>(removed) * cell_area) +
                        " m\u00b2) in narrower features");
+    }
+    const BlockParts parts = block_parts(input, k);
+    if (parts.cells.empty()) {
+      throw InputError(file, "", "no " + std::to_string(k) + " x " + std::to_string(k) +
+                                     " block of free cells: --min-width is wider than every "
+                                     "free feature of the grid");
+    }
+    const int part = choose(parts.cells, "parts at least min-width wide",
+                            [&](int i, int j) { return part_covering(parts, i, j); });
+    const long cut = keep_block_part(opened, parts, part);
+    if (parts.cells.size() > 1 && notes) {
+      notes->push_back("min-width: the remaining free space forms " +
+                       std::to_string(parts.cells.size()) + " parts joined only through necks "
+                       "narrower than " + format_area(options.min_width) + " m (areas " +
+                       list_areas(parts.cells) + "): kept one of " +
+                       format_area(static_cast<double>(parts.cells[part]) * cell_area) +
+                       " m\u00b2, removed " + std::to_string(cut) + " more cells (" +
+                       format_area(static_cast<double>(cut) * cell_area) + " m\u00b2)");
     }
   }
   const OccupancyGrid& grid = k > 1 ? opened : input;
   std::vector<int> label;
   const std::vector<long> sizes = label_components(grid, label);
   if (sizes.empty()) throw InputError(file, "", "the grid has no free cell");
-  const double cell_area = grid.resolution * grid.resolution;
-  auto list_sizes = [&] {
-    std::string s;
-    for (std::size_t k = 0; k < sizes.size() && k < 10; ++k) {
-      s += (k ? ", " : "") + format_area(static_cast<double>(sizes[k]) * cell_area);
-    }
-    if (sizes.size() > 10) s += ", …";
-    return s + " m\u00b2";
-  };
-  int keep = 0;
-  switch (options.component) {
-    case ComponentChoice::kLargest:
-      keep = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
-      break;
-    case ComponentChoice::kRequireSingle:
-      if (sizes.size() > 1) {
-        throw InputError(file, "",
-                         "the free cells form " + std::to_string(sizes.size()) +
-                             " separate components (areas " + list_sizes() +
-                             "); choose one (largest, or the one containing a point)");
-      }
-      break;
-    case ComponentChoice::kContainingPoint: {
-      const Vec2 p = options.point;
-      const double ci = std::floor((p.x - grid.origin.x) / grid.resolution);
-      const double cj = std::floor((p.y - grid.origin.y) / grid.resolution);
-      if (!(ci >= 0 && cj >= 0 && ci < grid.width && cj < grid.height)) {
-        throw InputError(file, "", "point (" + format_area(p.x) + ", " + format_area(p.y) +
-                                       ") lies outside the grid");
-      }
-      const int k = label[static_cast<std::size_t>(cj) * grid.width + static_cast<std::size_t>(ci)];
-      if (k < 0) {
-        throw InputError(file, "cell (" + std::to_string(static_cast<long>(ci)) + ", " +
-                                   std::to_string(static_cast<long>(cj)) + ")",
-                         "the given point lies in a cell that is not free");
-      }
-      keep = k;
-      break;
-    }
-  }
+  const int keep = choose(sizes, "components", [&](int i, int j) {
+    return label[static_cast<std::size_t>(j) * grid.width + static_cast<std::size_t>(i)];
+  });
   if (sizes.size() > 1 && notes) {
     notes->push_back("the free cells form " + std::to_string(sizes.size()) +
-                     " components (areas " + list_sizes() + "): kept one of " +
+                     " components (areas " + list_areas(sizes) + "): kept one of " +
                      format_area(static_cast<double>(sizes[static_cast<std::size_t>(keep)]) * cell_area) +
                      " m\u00b2");
   }

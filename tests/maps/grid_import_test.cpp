@@ -78,6 +78,62 @@ TEST(GridImport, OpeningRemovesFeaturesNarrowerThanTheBlockAndKeepsTheRest) {
   EXPECT_NE(notes[0].find("removed 3 free cells"), std::string::npos) << notes[0];
 }
 
+// Two rooms that share one corner cell: room A (3 × 3, bottom left) and room B (4 × 4, top
+// right) overlap in cell (2, 2). Every cell lies in an all-free 2 × 2 block, so the opening
+// keeps all 24 cells, and they are one 4-connected component; but no chain of 2 × 2 blocks
+// one cell apart joins A to B (the neck is one cell wide), so they are two parts.
+TEST(GridImport, BlockPartsSeparateRoomsJoinedOnlyThroughANarrowerNeck) {
+  const std::string text =
+      "##....\n"
+      "##....\n"
+      "##....\n"
+      "......\n"
+      "...###\n"
+      "...###\n";
+  OccupancyGrid g = parse_ascii_grid(text, "neck.txt", 1.0);
+  OccupancyGrid opened = g;
+  EXPECT_EQ(open_free_cells(opened, 2), 0);
+  const BlockParts parts = block_parts(g, 2);
+  ASSERT_EQ(parts.cells.size(), 2u);
+  EXPECT_EQ(parts.cells[0], 9);   // A: its first block is at the bottom
+  EXPECT_EQ(parts.cells[1], 16);  // B
+  EXPECT_EQ(part_covering(parts, 0, 0), 0);
+  EXPECT_EQ(part_covering(parts, 2, 2), 1);  // the shared cell: the larger part
+  EXPECT_EQ(part_covering(parts, 5, 0), -1);
+  OccupancyGrid b = g;
+  EXPECT_EQ(keep_block_part(b, parts, 1), 8);  // A without the shared cell
+  // A 1 × 1 block never separates anything: one part, the whole component.
+  EXPECT_EQ(block_parts(g, 1).cells, std::vector<long>{24});
+
+  GridImportOptions options;
+  options.min_width = 2.0;
+  std::vector<std::string> notes;
+  const PolygonMap m = grid_to_map(g, options, &notes);
+  EXPECT_EQ(m.boundary, (Ring{{2, 2}, {6, 2}, {6, 6}, {2, 6}}));
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_NE(notes[1].find("2 parts joined only through necks narrower than 2 m (areas 9, 16 m\u00b2)"),
+            std::string::npos)
+      << notes[1];
+  options.component = ComponentChoice::kContainingPoint;
+  options.point = {0.5, 0.5};
+  EXPECT_EQ(grid_to_map(g, options).boundary, (Ring{{0, 0}, {3, 0}, {3, 3}, {0, 3}}));
+  options.point = {5.5, 0.5};  // an occupied cell
+  EXPECT_THROW(grid_to_map(g, options), InputError);
+  options.component = ComponentChoice::kRequireSingle;
+  try {
+    grid_to_map(g, options);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("2 separate parts at least min-width wide"),
+              std::string::npos)
+        << e.what();
+  }
+  // Wider than every feature: an error, not an empty map.
+  options.component = ComponentChoice::kLargest;
+  options.min_width = 5.0;
+  EXPECT_THROW(grid_to_map(g, options), InputError);
+}
+
 TEST(GridImport, OpeningCellsRoundUpAndRejectImpossibleWidths) {
   EXPECT_EQ(opening_cells(0.0, 0.05), 0);
   EXPECT_EQ(opening_cells(0.1, 0.05), 2);  // 2.0000000000000004 cells in doubles

@@ -46,7 +46,11 @@ struct GridImportOptions {
   /// are opened with a k × k square, k = min_width/resolution rounded up to whole cells
   /// (opening_cells), so a free cell stays free only if some all-free k × k block covers
   /// it. Removes the slits, crevices and gaps of a real occupancy grid that no robot of
-  /// diameter ≥ min_width enters (docs/map-format.md, "Removing features narrower than the robots"). 0: off (the grid as it is).
+  /// diameter ≥ min_width enters. The component kept is then one part of the blocks
+  /// (BlockParts): free space reached only through a neck narrower than k cells goes too,
+  /// so every point of the map lies in a free k × k square whose centre a robot of that
+  /// width reaches (docs/map-format.md, "Removing features narrower than the robots").
+  /// 0: off (the grid as it is).
   double min_width = 0.0;
 };
 
@@ -59,6 +63,25 @@ int opening_cells(double min_width, double resolution);
 /// occupied cells count as not free. Returns the number of cells removed; k ≤ 1 changes
 /// nothing. O(width·height).
 long open_free_cells(OccupancyGrid& grid, int k);
+
+/// The all-free k × k blocks of a grid, grouped into parts: blocks at 4-adjacent positions
+/// (one cell apart) belong to one part, so a k × k square slides from any block of a part to
+/// any other without leaving the free cells. Two blocks that only overlap diagonally, across
+/// a neck narrower than k cells, are in different parts unless a chain of adjacent blocks
+/// joins them. Parts are numbered in row order of their first block from the bottom.
+struct BlockParts {
+  int k = 0;
+  int columns = 0, rows = 0;  ///< block positions (lower-left cells): (width−k+1) × (height−k+1)
+  std::vector<int> part;      ///< per block position, row-major; −1: the block is not all free
+  std::vector<long> cells;    ///< free cells covered by the blocks of each part
+};
+/// \pre k ≥ 1. O(width·height) for the labels; the cell counts cost the sum of the parts'
+/// bounding boxes.
+BlockParts block_parts(const OccupancyGrid& grid, int k);
+/// The part with most cells among those with a block covering cell (i, j); −1 if none.
+int part_covering(const BlockParts& parts, int i, int j);
+/// Free cells that no block of `part` covers become occupied; returns how many.
+long keep_block_part(OccupancyGrid& grid, const BlockParts& parts, int part);
 
 /// The keys of a ROS map_server YAML file that the import uses.
 struct RosMapYaml {
