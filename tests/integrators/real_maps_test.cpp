@@ -132,6 +132,39 @@ TEST(RealMaps, TurtleBotCentroidalWithIntegrationRangeWithinEpsilonExplores) {
   expect_explored(run(c, indices), indices, c.epsilon);
 }
 
+/// A 5.5 m × 10 m window of the ROS depot map (tests/data/ros/README.md), as imported, or
+/// with import-grid --min-width.
+PolygonMap depot_crop(double min_width) {
+  GridImportOptions options;
+  options.min_width = min_width;
+  return import_ros_map(std::string(DCV_SOURCE_DIR) + "/tests/data/ros/depot_crop.yaml",
+                        options);
+}
+
+// MinDist with ε = 0.1 stops for good in front of frontier that no point of Q_ε sees: in
+// crevices of the jagged obstacles, and in pockets behind necks narrower than 2ε (the depot
+// stalled at 0.108 explored, 0.776 after a plain opening). Imported with --min-width 0.25
+// (a cell more than 2ε), every point of the map lies in a free 0.25 m square whose centre is
+// in one connected part of Q_ε (docs/map-format.md), and MinDist and orientation explore.
+// (The window was cut with: rows 20–219, columns 250–359 of depot.pgm, border occupied.)
+TEST(RealMaps, DepotWindowExploresWithEpsilonOnceImportedWithMinWidth) {
+  RunConfig c = sweep_config("depot_crop", StrategyKind::kMinDist, 1);
+  c.integration_range = 0.1;
+  c.epsilon = 0.1;
+  {
+    const MapIndices as_imported(depot_crop(0.0));
+    const ExplorationResult r = run(c, as_imported);
+    EXPECT_EQ(r.trace.status, RunStatus::kStalled) << r.trace.status_message;
+    EXPECT_LT(r.explored.explored_fraction(), 0.9);
+  }
+  const MapIndices opened(depot_crop(0.25));
+  for (const StrategyKind s : {StrategyKind::kMinDist, StrategyKind::kOrientation}) {
+    SCOPED_TRACE(std::string(to_string(s)));
+    c.strategy = s;
+    expect_explored(run(c, opened), opened, c.epsilon);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Strategies, TurtleBotDiscrete,
                          ::testing::Values(StrategyKind::kCentroidal, StrategyKind::kMinDist,
                                            StrategyKind::kOrientation),
