@@ -44,7 +44,12 @@ double ControlSettings::speed_bound() const {
 ControlSettings control_settings(const RunConfig& c) {
   ControlSettings s{c.dynamics,  c.speed,     c.gain, c.max_speed, c.unicycle,
                     c.double_integrator, c.epsilon};
-  if (c.strategy == StrategyKind::kOrientation && c.time == TimeMode::kContinuous) {
+  // The two constant-speed heading laws slide along walls in continuous time: orientation
+  // (4.44) and MinDist (3.27), whose heading at the first waypoint of the geodesic path
+  // points into the wall when that waypoint is a corner or a frontier end on the wall.
+  // The slide distance is r̄ for both (docs/strategies.md).
+  if ((c.strategy == StrategyKind::kOrientation || c.strategy == StrategyKind::kMinDist) &&
+      c.time == TimeMode::kContinuous) {
     s.wall_slide_distance = c.integration_range;
   }
   return s;

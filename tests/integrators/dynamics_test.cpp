@@ -152,6 +152,43 @@ TEST(RobotDynamics, WallSlidingVelocityKeepsTheTangentialPartAndCapsTheApproach)
   EXPECT_EQ(slide(Vec2{v, 0.0}, 0.0).x, v);
 }
 
+// Which laws slide (ControlSettings::wall_slide_distance = r̄): the two constant-speed heading
+// laws in continuous time, orientation and MinDist; never the gradient laws (centroidal), never
+// discrete time. On the convex 15 × 10 room a MinDist robot 0.1 m + 1e-9 above the bottom
+// wall (ε = 0.1) heading 6° off the inward normal keeps v·sin 6° along the wall and approaches
+// it at most at v·c/r̄, c = 1e-9 (the corner stall of docs/strategies.md: without the slide
+// it pressed into ∂Q_ε at v·cos 6°).
+TEST(RobotDynamics, MinDistAndOrientationSlideAlongWallsInContinuousTimeOnly) {
+  RunConfig c;
+  c.integration_range = 0.3;
+  c.epsilon = 0.1;
+  const auto slide_distance = [&](StrategyKind s, TimeMode t) {
+    c.strategy = s;
+    c.time = t;
+    return control_settings(c).wall_slide_distance;
+  };
+  EXPECT_EQ(slide_distance(StrategyKind::kMinDist, TimeMode::kContinuous), 0.3);
+  EXPECT_EQ(slide_distance(StrategyKind::kOrientation, TimeMode::kContinuous), 0.3);
+  EXPECT_EQ(slide_distance(StrategyKind::kCentroidal, TimeMode::kContinuous), 0.0);
+  EXPECT_EQ(slide_distance(StrategyKind::kMinDist, TimeMode::kDiscrete), 0.0);
+
+  const PolygonMap room = library_map("convex_15x10");
+  c.strategy = StrategyKind::kMinDist;
+  c.time = TimeMode::kContinuous;
+  const ControlSettings control = control_settings(c);
+  const double a = 6.0 * std::numbers::pi / 180.0;
+  Command heading_into_wall;
+  heading_into_wall.velocity_direction = Vec2{std::sin(a), -std::cos(a)};
+  const Vec2 p{5.0, 0.1 + 1e-9};
+  const Vec2 w = reference_velocity(heading_into_wall, p, control, room);
+  EXPECT_NEAR(w.x, c.speed * std::sin(a), 1e-15);
+  EXPECT_LE(-w.y, c.speed * 1e-9 / 0.3 + 1e-15);
+  EXPECT_GE(-w.y, 0.0);
+  // Far from walls the law is the thesis's: v·e(p, q*).
+  const Vec2 free = reference_velocity(heading_into_wall, Vec2{5.0, 5.0}, control, room);
+  EXPECT_NEAR(free.y, -c.speed * std::cos(a), 1e-15);
+}
+
 // From rest with w = (0.2, 0): unsaturated (k_d·0.2 = 0.4 ≤ a_max = 0.5) ṗ = 0.2(1 − e^{−2t});
 // with a_max = 0.1 the acceleration saturates until ‖w − ṗ‖ = a_max/k_d = 0.05 (t = 1.5 s),
 // then ṗ = 0.2 − 0.05·e^{−2(t − 1.5)}. The speed never exceeds v = 0.2.

@@ -41,7 +41,8 @@ struct ControlSettings {
   /// heading at a wall out of Q. Within wall_slide_distance (r̄) of ∂Q_ε its velocity slides
   /// along the nearest wall (wall_sliding_velocity, robot_dynamics.h): the approach speed is
   /// limited, the tangential part kept, so the robot never reaches ∂Q_ε and never stops
-  /// against a wall it meets at an angle. 0: off.
+  /// against a wall it meets at an angle. MinDist in continuous time slides the same way
+  /// (its heading points into the wall at a corner waypoint). 0: off.
   double wall_slide_distance = 0.0;
   /// Upper bound of ‖ṗ_i‖ (u_max for the single integrator, else v): bounds the path
   /// travelled in a step.
