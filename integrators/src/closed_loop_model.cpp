@@ -56,13 +56,13 @@ ControlSettings control_settings(const RunConfig& c) {
 }
 
 Vec2 reference_velocity(const Command& command, Vec2 p, const ControlSettings& control,
-                        const PolygonMap& map) {
+                        const PolygonMap& map, const WallClearance* wall) {
   const bool state_carrying = control.dynamics == DynamicsKind::kUnicycle ||
                               control.dynamics == DynamicsKind::kDoubleIntegrator;
   const Vec2 v = state_carrying ? normalised_velocity(command, control.speed)
                                 : control_velocity(command, control);
   if (control.wall_slide_distance > 0.0 && command.mode == RobotMode::kExplore) {
-    return wall_sliding_velocity(v, wall_clearance(map, p, control.epsilon),
+    return wall_sliding_velocity(v, wall ? *wall : wall_clearance(map, p, control.epsilon),
                                  control.wall_slide_distance);
   }
   return v;
@@ -220,8 +220,8 @@ void ClosedLoopModel::state_rhs(std::span<const double> x, const std::vector<Com
   for (std::size_t i = 0; i < cmds.size(); ++i) {
     const std::size_t k = stride * i;
     const Vec2 p{x[k], x[k + 1]};
-    const Vec2 w = reference_velocity(cmds[i], p, control_, map);
     const WallClearance wall = wall_clearance(map, p, control_.epsilon);
+    const Vec2 w = reference_velocity(cmds[i], p, control_, map, &wall);
     if (control_.dynamics == DynamicsKind::kUnicycle) {
       // (4.38): ṗ = v(cos δ, sin δ), δ̇ = ω.
       const double delta = x[k + 2];

@@ -323,6 +323,38 @@ TEST(MinDistStrategy, FirstPathSegmentAroundTheCrossPointsToTheRightCorner) {
   EXPECT_NEAR(c.H, distance(p, corner) + distance(corner, {11, 5.6}), 1e-12);
 }
 
+// With ε > 0 the heading passes the corner at distance ε (the first leg of the path in Q_ε):
+// e(p, w) turned away from the corner by β = asin(ε/|w − p|), on the side that keeps the
+// corner inside the turn (left turn at w: clockwise). On the circle of radius ε about the
+// corner the heading is its tangent; H stays d_g in Q. The same at the end of a frontier
+// segment (the corner of a wall where a shadow edge starts).
+TEST(MinDistStrategy, WithEpsilonTheHeadingPassesTheCornerAtDistanceEpsilon) {
+  const auto rotated = [](Vec2 u, double a) {
+    return Vec2{std::cos(a) * u.x - std::sin(a) * u.y, std::sin(a) * u.x + std::cos(a) * u.y};
+  };
+  StrategyParameters params = defaults();
+  params.epsilon = 0.1;
+  const auto strategy = make_strategy(StrategyType::kMinDist, params);
+  const Vec2 corner{10.5, 4.9};
+  for (const double d : {distance(corner, Vec2{5, 2.5}), 0.1}) {
+    SCOPED_TRACE(d);
+    const Vec2 u = (1.0 / distance(corner, Vec2{5, 2.5})) * (corner - Vec2{5, 2.5});
+    const Vec2 p = corner - d * u;
+    const WorldSnapshot snap(rooms4(), {{{11, 5.6}, {11, 6.6}}}, explored_left_of(11), {p});
+    const Command c = strategy->command(WorldView(snap, {p}), 0);
+    expect_near(c.velocity_direction, rotated(u, -std::asin(0.1 / d)), 1e-12);
+    EXPECT_NEAR(c.H, d + distance(corner, {11, 5.6}), 1e-12);
+  }
+  // A frontier segment from (7, 3) up to (7, 5.5) in the convex room, the robot below its
+  // lower end: the nearest point is that end, and the path turns left there.
+  const Vec2 p{6.95, 2.9};
+  const WorldSnapshot snap(room(), {{{7, 3}, {7, 5.5}}}, explored_left_of(7), {p});
+  const Command c = strategy->command(WorldView(snap, {p}), 0);
+  expect_near(c.target, {7, 3}, 1e-12);
+  const Vec2 u = (1.0 / distance(Vec2{7, 3}, p)) * (Vec2{7, 3} - p);
+  expect_near(c.velocity_direction, rotated(u, -std::asin(0.1 / distance(Vec2{7, 3}, p))), 1e-12);
+}
+
 // ---------------------------------------------------------------- orientation
 
 TEST(OrientationStrategy, HeadingTowardASingleFrontierSegment) {
