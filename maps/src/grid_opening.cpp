@@ -85,18 +85,15 @@ void for_covered_cells(int k, int bi0, int bi1, int bj0, int bj1, Selected selec
   }
 }
 
-}  // namespace
-
-long open_free_cells(OccupancyGrid& grid, int k) {
-  if (k <= 1) return 0;
-  int columns = 0, rows = 0;
-  const std::vector<char> free = all_free_blocks(grid, k, columns, rows);
+/// Free cells that no selected block (of the columns × rows block positions) covers become
+/// occupied; returns how many.
+template <class Selected>
+long occupy_uncovered(OccupancyGrid& grid, int k, int columns, int rows, Selected selected) {
   std::vector<char> covered(grid.cells.size(), 0);
   if (columns > 0 && rows > 0) {
-    for_covered_cells(
-        k, 0, columns - 1, 0, rows - 1,
-        [&](int bi, int bj) { return free[static_cast<std::size_t>(bj) * columns + bi] != 0; },
-        [&](int i, int j) { covered[static_cast<std::size_t>(j) * grid.width + i] = 1; });
+    for_covered_cells(k, 0, columns - 1, 0, rows - 1, selected, [&](int i, int j) {
+      covered[static_cast<std::size_t>(j) * grid.width + i] = 1;
+    });
   }
   long removed = 0;
   for (std::size_t c = 0; c < grid.cells.size(); ++c) {
@@ -106,6 +103,17 @@ long open_free_cells(OccupancyGrid& grid, int k) {
     }
   }
   return removed;
+}
+
+}  // namespace
+
+long open_free_cells(OccupancyGrid& grid, int k) {
+  if (k <= 1) return 0;
+  int columns = 0, rows = 0;
+  const std::vector<char> free = all_free_blocks(grid, k, columns, rows);
+  return occupy_uncovered(grid, k, columns, rows, [&](int bi, int bj) {
+    return free[static_cast<std::size_t>(bj) * columns + bi] != 0;
+  });
 }
 
 BlockParts block_parts(const OccupancyGrid& grid, int k) {
@@ -176,23 +184,9 @@ int part_covering(const BlockParts& parts, int i, int j) {
 }
 
 long keep_block_part(OccupancyGrid& grid, const BlockParts& parts, int part) {
-  std::vector<char> covered(grid.cells.size(), 0);
-  if (parts.columns > 0 && parts.rows > 0) {
-    for_covered_cells(
-        parts.k, 0, parts.columns - 1, 0, parts.rows - 1,
-        [&](int bi, int bj) {
-          return parts.part[static_cast<std::size_t>(bj) * parts.columns + bi] == part;
-        },
-        [&](int i, int j) { covered[static_cast<std::size_t>(j) * grid.width + i] = 1; });
-  }
-  long removed = 0;
-  for (std::size_t c = 0; c < grid.cells.size(); ++c) {
-    if (grid.cells[c] == GridCell::kFree && !covered[c]) {
-      grid.cells[c] = GridCell::kOccupied;
-      ++removed;
-    }
-  }
-  return removed;
+  return occupy_uncovered(grid, parts.k, parts.columns, parts.rows, [&](int bi, int bj) {
+    return parts.part[static_cast<std::size_t>(bj) * parts.columns + bi] == part;
+  });
 }
 
 }  // namespace dcv
