@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 #include "dcv/engine/strategies/centroidal.h"
 
@@ -58,11 +57,11 @@ Command MinDistStrategy::do_command(const WorldView& view, std::size_t i) const 
     // segment (on a wall, often at a corner): the heading passes it at distance ε instead
     // of pointing at it, which at ∂Q_ε points into the wall.
     if (parameters_.epsilon > 0.0) {
-      const std::vector<Segment2>& segments = snapshot.share_field(i).segments();
       if (nearest.first_waypoint != nearest.nearest) {
         e = leg_past_corner(p, nearest.first_waypoint, nearest.nearest, parameters_.epsilon);
       } else if (nearest.segment >= 0) {
-        const Segment2& s = segments[static_cast<std::size_t>(nearest.segment)];
+        const Segment2& s =
+            snapshot.share_field(i).segments()[static_cast<std::size_t>(nearest.segment)];
         if (nearest.nearest == s.a || nearest.nearest == s.b) {
           const Vec2 other = nearest.nearest == s.a ? s.b : s.a;
           e = leg_past_corner(p, nearest.nearest, other, parameters_.epsilon);
