@@ -102,15 +102,21 @@ void GeodesicMap::Impl::reach_from(Vec2 p, std::vector<double>& reach,
 GeodesicMap::Impl::Route GeodesicMap::Impl::route_via(const std::vector<double>& reach,
                                                       const std::vector<int>& first,
                                                       Vec2 q) const {
-  std::vector<std::pair<double, int>> cands;
-  cands.reserve(n);
+  // Candidates come off a min-heap in the order (length, index), the order a full sort
+  // would give; the tangent and visibility tests run only on the candidates popped before
+  // the answer (a handful), not on all n reflex vertices (sorting and testing all of them
+  // was a third of a continuous orientation run on the depot map).
+  thread_local std::vector<std::pair<double, int>> cands;
+  cands.clear();
   for (int w = 0; w < n; ++w) {
-    if (first[w] < 0 || !tangent(w, q)) continue;
-    cands.push_back({reach[w] + dcv::distance(nodes[w], q), w});
+    if (first[w] >= 0) cands.push_back({reach[w] + dcv::distance(nodes[w], q), w});
   }
-  std::sort(cands.begin(), cands.end());
-  for (const auto& [length, w] : cands) {
-    if (vis.visible(q, nodes[w])) return {length, false, first[w], w};
+  std::make_heap(cands.begin(), cands.end(), std::greater<>{});
+  while (!cands.empty()) {
+    std::pop_heap(cands.begin(), cands.end(), std::greater<>{});
+    const auto [length, w] = cands.back();
+    cands.pop_back();
+    if (tangent(w, q) && vis.visible(q, nodes[w])) return {length, false, first[w], w};
   }
   return {kInf, false, -1, -1};
 }
