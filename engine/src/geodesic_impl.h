@@ -46,6 +46,11 @@ struct GeodesicMap::Impl {
   /// tangent towards q, cheapest first (ties by index); the first one q sees ends the
   /// search, every later candidate being at least as long. length +∞ if none.
   Route route_via(const std::vector<double>& reach, const std::vector<int>& first, Vec2 q) const;
+  /// The same route, given also the reachable nodes ordered by (reach, index): candidates
+  /// are generated in that order and only while they can still be the cheapest, so a
+  /// query near the source touches the few nodes with small reach, not all n.
+  Route route_via_ordered(const std::vector<double>& reach, const std::vector<int>& first,
+                          const std::vector<int>& by_reach, Vec2 q) const;
 };
 
 }  // namespace dcv

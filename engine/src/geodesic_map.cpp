@@ -121,6 +121,30 @@ GeodesicMap::Impl::Route GeodesicMap::Impl::route_via(const std::vector<double>&
   return {kInf, false, -1, -1};
 }
 
+GeodesicMap::Impl::Route GeodesicMap::Impl::route_via_ordered(const std::vector<double>& reach,
+                                                              const std::vector<int>& first,
+                                                              const std::vector<int>& by_reach,
+                                                              Vec2 q) const {
+  // Lazy merge: a candidate w has length reach[w] + |w − q| ≥ reach[w], so the heap's top is
+  // the cheapest of all once every node not yet pushed has reach[w] > top's length (strict:
+  // they are then strictly longer, and the (length, index) order is the one of route_via).
+  thread_local std::vector<std::pair<double, int>> heap;
+  heap.clear();
+  std::size_t next = 0;
+  for (;;) {
+    while (next < by_reach.size() && (heap.empty() || !(reach[by_reach[next]] > heap.front().first))) {
+      const int w = by_reach[next++];
+      heap.push_back({reach[w] + dcv::distance(nodes[w], q), w});
+      std::push_heap(heap.begin(), heap.end(), std::greater<>{});
+    }
+    if (heap.empty()) return {kInf, false, -1, -1};
+    std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
+    const auto [length, w] = heap.back();
+    heap.pop_back();
+    if (tangent(w, q) && vis.visible(q, nodes[w])) return {length, false, first[w], w};
+  }
+}
+
 GeodesicMap::GeodesicMap(const PolygonMap& map) : impl_(std::make_unique<Impl>(map)) {}
 GeodesicMap::~GeodesicMap() = default;
 GeodesicMap::GeodesicMap(GeodesicMap&&) noexcept = default;
@@ -135,12 +159,18 @@ bool GeodesicMap::visible(Vec2 p, Vec2 q) const { return impl_->vis.visible(p, q
 
 GeodesicSource::GeodesicSource(const GeodesicMap& map, Vec2 p) : map_(&map), p_(p) {
   map.impl().reach_from(p, reach_, first_);
+  for (int w = 0; w < static_cast<int>(first_.size()); ++w) {
+    if (first_[w] >= 0) by_reach_.push_back(w);
+  }
+  std::sort(by_reach_.begin(), by_reach_.end(), [this](int a, int b) {
+    return reach_[a] < reach_[b] || (reach_[a] == reach_[b] && a < b);
+  });
 }
 
 GeodesicSource::Start GeodesicSource::path_start(Vec2 q) const {
   const GeodesicMap::Impl& m = map_->impl();
   if (q == p_ || m.vis.visible(p_, q)) return {dcv::distance(p_, q), q};
-  const GeodesicMap::Impl::Route r = m.route_via(reach_, first_, q);
+  const GeodesicMap::Impl::Route r = m.route_via_ordered(reach_, first_, by_reach_, q);
   if (r.first < 0) return {kInf, {}};
   return {r.length, m.nodes[r.first]};
 }

@@ -92,6 +92,7 @@ class GeodesicSource {
   Vec2 p_;
   std::vector<double> reach_;  ///< per reflex node w: min over u visible from p of |p−u| + d(u, w)
   std::vector<int> first_;     ///< the u attaining it (−1 if unreachable)
+  std::vector<int> by_reach_;  ///< the reachable nodes ordered by (reach_, index)
 };
 
 /// Result of a distance query to a set of segments.
