@@ -22,8 +22,13 @@ struct GeodesicMap::Impl {
   /// pred[s*n+v] = predecessor of v on the path from s (−1 at s or if unreachable).
   std::vector<double> dist;
   std::vector<int> pred;
+  /// The transpose, dist_to[w*n+v] = dist[v*n+w] (the same doubles; Dijkstra's sums from v
+  /// and from w may differ in the last bit): a column of dist read as a contiguous row.
+  std::vector<double> dist_to;
 
   double d(int s, int v) const { return dist[static_cast<std::size_t>(s) * n + v]; }
+  /// d(v, w) for every v, contiguous: row w of dist_to.
+  const double* d_to(int w) const { return dist_to.data() + static_cast<std::size_t>(w) * n; }
   /// The line x–node is tangent to ∂Q at the node (a path may bend there).
   bool tangent(int node, Vec2 x) const { return vis.tangent_at(node_occurrence[node], x); }
   /// Reflex nodes v visible from x with the segment x–v tangent at v, with |x − v|.

@@ -60,6 +60,10 @@ GeodesicMap::Impl::Impl(const PolygonMap& map) : vis(map) {
       }
     }
   }
+  dist_to.resize(dist.size());
+  for (int s = 0; s < n; ++s) {
+    for (int v = 0; v < n; ++v) dist_to[static_cast<std::size_t>(v) * n + s] = d(s, v);
+  }
 }
 
 std::vector<std::pair<int, double>> GeodesicMap::Impl::visible_nodes(Vec2 x) const {

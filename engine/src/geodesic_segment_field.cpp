@@ -193,8 +193,9 @@ SegmentDistanceField::SegmentDistanceField(const GeodesicMap& map, std::vector<S
         x, false, [&](Vec2 point, int) { return m.tangent(w, point) && m.vis.visible(x, point); },
         cutoff);
     if (!(c.distance < kInf)) continue;
+    const double* d_to_w = m.d_to(w);
     for (int v = 0; v < m.n; ++v) {
-      const double l = m.d(v, w) + c.distance;
+      const double l = d_to_w[v] + c.distance;
       if (l < node_distance_[v] || (l == node_distance_[v] && w < source[v])) {
         node_distance_[v] = l, node_target_[v] = c.nearest, node_segment_[v] = c.segment;
         source[v] = w;
