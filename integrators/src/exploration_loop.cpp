@@ -158,8 +158,11 @@ void ExplorationLoop::sample(double t, const std::vector<Vec2>& positions,
 }
 
 bool ExplorationLoop::admissible(Vec2 from, Vec2 to) const {
-  return in_q_epsilon(indices_, to, config_.epsilon) &&
-         indices_.visibility().visibility_side(from, to) != Side::kOutside;
+  // [from, to] ⊂ Q by the exact segment test (SegmentVisibility); with `to` inside Q this
+  // is the same decision as "to lies in the closed regularised visibility polygon of
+  // from", without building that polygon (a CGAL visibility query per candidate step was
+  // a quarter of a continuous centroidal run on the depot map).
+  return in_q_epsilon(indices_, to, config_.epsilon) && indices_.geodesic().visible(from, to);
 }
 
 Vec2 ExplorationLoop::admissible_move(Vec2 p, Vec2 d) const {
