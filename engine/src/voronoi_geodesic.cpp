@@ -42,14 +42,29 @@ int owner(const GeodesicMap& map, Vec2 q, const std::vector<Vec2>& robots) {
 }
 
 GeodesicVoronoi::GeodesicVoronoi(const GeodesicMap& map, std::vector<Vec2> robots)
-    : map_(&map), robots_(std::move(robots)) {
-  fields_.reserve(robots_.size());
-  for (Vec2 r : robots_) fields_.emplace_back(map, std::vector<Segment2>{{r, r}});
+    : map_(&map),
+      robots_(std::move(robots)),
+      fields_(robots_.size()),
+      built_(std::make_unique<std::once_flag[]>(robots_.size())) {}
+
+const SegmentDistanceField& GeodesicVoronoi::field(int j) const {
+  const auto k = static_cast<std::size_t>(j);
+  std::call_once(built_[k], [&] {
+    fields_[k].emplace(*map_, std::vector<Segment2>{{robots_[k], robots_[k]}});
+  });
+  return *fields_[k];
 }
 
 double GeodesicVoronoi::distance(int j, Vec2 q) const {
-  if (q == robots_.at(static_cast<std::size_t>(j))) return 0.0;
-  return fields_[j].distance(q);
+  const Vec2 r = robots_.at(static_cast<std::size_t>(j));
+  if (q == r) return 0.0;
+  // The fast path of SegmentDistanceField::query for the point source {r}, with the same
+  // arithmetic (so the same double): q sees r.
+  if (map_->impl().vis.visible(q, r)) {
+    const double dx = q.x - r.x, dy = q.y - r.y;
+    return std::sqrt(dx * dx + dy * dy);
+  }
+  return field(j).distance(q);
 }
 
 int GeodesicVoronoi::owner(Vec2 q) const {

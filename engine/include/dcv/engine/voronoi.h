@@ -6,6 +6,9 @@
 /// (Def. 2.12 assigns bisector points to both cells; the engine needs one owner). Robots at
 /// identical positions: the lower index owns everything, the higher one gets an empty cell.
 
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -48,8 +51,10 @@ struct VoronoiAnchor {
 };
 
 /// Geodesic Voronoi partition of a fixed robot configuration over a `GeodesicMap` (which
-/// must outlive it). Construction builds one distance field per robot (a point source),
-/// so `distance` and `owner` are cheap. Immutable and thread-safe.
+/// must outlive it). `distance(j, q)` is |p_j − q| when q sees p_j (one visibility test);
+/// otherwise it uses robot j's point-source distance field, built on first need (once,
+/// thread-safely): most configurations never need one, and building it costs a visibility
+/// test per reflex vertex. Logically immutable and thread-safe.
 class GeodesicVoronoi {
  public:
   GeodesicVoronoi(const GeodesicMap& map, std::vector<Vec2> robots);
@@ -101,7 +106,9 @@ class GeodesicVoronoi {
  private:
   const GeodesicMap* map_;
   std::vector<Vec2> robots_;
-  std::vector<SegmentDistanceField> fields_;
+  const SegmentDistanceField& field(int j) const;
+  mutable std::vector<std::optional<SegmentDistanceField>> fields_;  ///< built on first use
+  std::unique_ptr<std::once_flag[]> built_;                          ///< one per robot
 };
 
 }  // namespace dcv
