@@ -165,5 +165,31 @@ TEST(SegmentDistanceField, PointSourcesAgreeWithPointDistanceOnObstacleField) {
   EXPECT_TRUE(std::isinf(empty.distance(pts[1])));
 }
 
+TEST(GeodesicSource, PathStartsFromOneSourceMatchBruteForceAndShortestPaths) {
+  // The candidates of a fixed source are generated lazily in order of reach; the route
+  // must be the one of GeodesicMap (same length bit for bit) and the brute force's.
+  const PolygonMap map = make_obstacle_field(30, 30, 6, 6, 6, 3);
+  const GeodesicMap geo(map);
+  const Brute brute(map);
+  const auto pts = random_points(brute, 401, 23);
+  int hidden = 0;
+  for (int s = 0; s < 4; ++s) {
+    const Vec2 p = pts[100 * s];
+    const GeodesicSource source(geo, p);
+    for (int k = 1; k < 100; ++k) {
+      const Vec2 q = pts[100 * s + k];
+      const GeodesicSource::Start start = source.path_start(q);
+      EXPECT_EQ(start.length, geo.distance(p, q));
+      EXPECT_NEAR(start.length, brute.distance_pq(p, q), 1e-9);
+      const auto path = geo.shortest_path(p, q);
+      ASSERT_GE(path.size(), 2u);
+      EXPECT_EQ(start.first.x, path[1].x);
+      EXPECT_EQ(start.first.y, path[1].y);
+      hidden += path.size() > 2;
+    }
+  }
+  EXPECT_GT(hidden, 100) << "too few targets exercise the reflex graph";
+}
+
 }  // namespace
 }  // namespace dcv

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <random>
 #include <set>
+#include <thread>
+#include <vector>
 
 #include "dcv/engine/voronoi.h"
 #include "dcv/maps/ring.h"
@@ -174,6 +176,39 @@ TEST(GeodesicVoronoi, OwnerMatchesBruteForceInFourRooms) {
   EXPECT_EQ(owner(geo, {5, 5.5}, {{4, 5.5}, {6, 5.5}}), 0);
   EXPECT_EQ(owner(geo, {5, 5.5}, {{6, 5.5}, {4, 5.5}}), 0);
   EXPECT_EQ(owner(geo, {5, 5.5}, {}), -1);
+}
+
+TEST(GeodesicVoronoi, DistanceIsThePointFieldsDoubleAlsoFromTwoThreads) {
+  // distance() answers visible targets itself and builds a robot's point field only for
+  // hidden ones (once, under std::call_once): the doubles must be the field's, whichever
+  // thread builds it.
+  const PolygonMap map = four_rooms();
+  const GeodesicMap geo(map);
+  const Brute brute(map, /*with_graph=*/false);
+  const std::vector<Vec2> robots = {{3, 2.5}, {11.5, 3.0}, {6.0, 8.0}};
+  const GeodesicVoronoi vor(geo, robots);
+  const auto pts = random_points(brute, 600, 47);
+  std::vector<std::vector<double>> got(2, std::vector<double>(3 * pts.size()));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t) {
+    threads.emplace_back([&, t] {
+      for (std::size_t k = 0; k < pts.size(); ++k) {
+        for (int j = 0; j < 3; ++j) got[t][3 * k + j] = vor.distance(j, pts[k]);
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  int hidden = 0;
+  for (int j = 0; j < 3; ++j) {
+    const SegmentDistanceField field(geo, {{robots[j], robots[j]}});
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const double expected = field.distance(pts[k]);
+      EXPECT_EQ(got[0][3 * k + j], expected);
+      EXPECT_EQ(got[1][3 * k + j], expected);
+      hidden += !geo.visible(robots[j], pts[k]);
+    }
+  }
+  EXPECT_GT(hidden, 300) << "too few hidden targets to exercise the lazily built fields";
 }
 
 TEST(GeodesicVoronoi, CellsEqualBruteForceLabellingUpToTolerance) {
