@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -35,7 +36,31 @@ struct RunFlags {
   std::optional<std::uint64_t> seed;
   std::optional<double> sensing_range, integration_range, epsilon, sigma, theta, speed, gain,
       t_max;
+  std::optional<double> progress;  ///< simulated time between progress lines on stderr
 };
+
+/// `--progress T`: one line on stderr at the first mapping update at or after every multiple
+/// of T (seconds, or iterations in discrete time), for runs that take minutes. Only observes:
+/// the run and its trace are the same with or without it.
+MappingUpdateObserver progress_observer(const std::optional<double>& every,
+                                        std::chrono::steady_clock::time_point begin) {
+  if (!every) return {};
+  if (!std::isfinite(*every) || !(*every > 0)) {
+    throw InputError("command line", "progress", "must be finite and > 0 (simulated time between lines)");
+  }
+  auto next = std::make_shared<double>(*every);
+  auto updates = std::make_shared<std::size_t>(0);
+  return [every = *every, next, updates, begin](const MappingUpdate& u) {
+    ++*updates;
+    if (u.t < *next) return;
+    while (*next <= u.t) *next += every;
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    std::cerr << "progress: t = " << fixed(u.t, 2) << ", explored "
+              << fixed(u.explored.explored_fraction(), 6) << ", mapping updates " << *updates
+              << ", wall " << fixed(wall, 1) << " s" << std::endl;
+  };
+}
 
 Vec2 parse_point(const std::string& text, std::size_t index) {
   const std::string where = "--start[" + std::to_string(index) + "]";
@@ -144,7 +169,8 @@ void run(const RunFlags& flags) {
   const std::vector<Vec2> starts =
       start_positions(config, indices, flags.config.empty() ? "command line" : flags.config);
   const auto begin = std::chrono::steady_clock::now();
-  ExplorationResult result = run_exploration(config, indices, starts);
+  ExplorationResult result =
+      run_exploration(config, indices, starts, progress_observer(flags.progress, begin));
   result.trace.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   const Trace& tr = result.trace;
@@ -190,6 +216,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--t-max", f->t_max, "End time [s or iterations]");
   cmd->add_option("--out", f->out, "Trace file (JSON)");
   cmd->add_option("--svg", f->svg, "Picture file (SVG)");
+  cmd->add_option("--progress", f->progress,
+                  "A progress line on stderr every T of simulated time [s or iterations]");
   cmd->callback([f] { run(*f); });
 }
 

@@ -63,6 +63,29 @@ TEST(CliRun, SameConfigAndSeedGiveByteIdenticalTraces) {
   EXPECT_EQ(ta, tb);
 }
 
+TEST(CliRun, ProgressLinesOnStderrLeaveTheTraceUnchanged) {
+  const auto dir = scratch("progress");
+  const std::string a = (dir / "a.json").string(), b = (dir / "b.json").string();
+  const std::string args = kShortRun + "--robots 2 --strategy mindist --out ";
+  const CliResult plain = run_cli(args + a);
+  const CliResult watched = run_cli(args + b + " --progress 2");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  ASSERT_EQ(watched.exit_code, 0) << watched.err;
+  EXPECT_EQ(plain.err.find("progress:"), std::string::npos);
+  // Discrete time, t = 1 … 6: lines at the first updates of t = 2, 4 and 6.
+  std::size_t lines = 0;
+  for (std::size_t at = watched.err.find("progress: t = "); at != std::string::npos;
+       at = watched.err.find("progress: t = ", at + 1)) {
+    ++lines;
+  }
+  EXPECT_EQ(lines, 3u) << watched.err;
+  EXPECT_NE(watched.err.find("progress: t = 2.00, explored "), std::string::npos) << watched.err;
+  EXPECT_EQ(slurp(a), slurp(b));
+  const CliResult bad = run_cli(kShortRun + "--progress 0");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("progress: must be finite and > 0"), std::string::npos) << bad.err;
+}
+
 TEST(CliRun, ConfigFileAndFlagsOverrideIt) {
   const auto dir = scratch("config");
   const auto cfg = dir / "run.json";
