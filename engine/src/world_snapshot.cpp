@@ -2,6 +2,8 @@
 #include "dcv/engine/world_snapshot.h"
 
 #include <cmath>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -39,6 +41,13 @@ std::vector<Segment2> polyline_segments(const std::vector<Polyline>& polylines) 
   return out;
 }
 
+/// The share fields of a snapshot and its copies, each built on first use.
+struct WorldSnapshot::LazyFields {
+  explicit LazyFields(std::size_t n) : built(n), fields(n) {}
+  std::vector<std::once_flag> built;
+  std::vector<std::optional<SegmentDistanceField>> fields;
+};
+
 WorldSnapshot::WorldSnapshot(const MapIndices& indices, std::vector<Polyline> frontier,
                              ExploredPredicate is_explored, std::vector<Vec2> positions,
                              SnapshotOptions options)
@@ -70,11 +79,15 @@ WorldSnapshot::WorldSnapshot(const MapIndices& indices, std::vector<Polyline> fr
         },
         options.split_tolerance, options.split_spacing);
   }
-  fields_.reserve(n);
-  for (const FrontierShare& share : shares_) {
-    fields_.push_back(std::make_shared<const SegmentDistanceField>(
-        indices.geodesic(), polyline_segments(share.pieces)));
-  }
+  fields_ = std::make_shared<LazyFields>(n);
+}
+
+const SegmentDistanceField& WorldSnapshot::share_field(std::size_t i) const {
+  const FrontierShare& s = shares_.at(i);
+  std::call_once(fields_->built[i], [&] {
+    fields_->fields[i].emplace(indices_->geodesic(), polyline_segments(s.pieces));
+  });
+  return *fields_->fields[i];
 }
 
 WorldSnapshot WorldSnapshot::from_explored_set(const MapIndices& indices,

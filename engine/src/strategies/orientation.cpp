@@ -184,9 +184,13 @@ OrientationDisCoverage::OrientationDisCoverage(StrategyParameters parameters)
 Command OrientationDisCoverage::do_command(const WorldView& view, std::size_t i) const {
   const WorldSnapshot& snapshot = view.snapshot();
   const FrontierShare& share = snapshot.share(i);
-  if (!has_reachable_share(view, i)) return fallback_command(view, i, parameters_);
+  // Fallback (section 4.2.5) when s̃_i is empty or no path reaches it: the same test as
+  // has_reachable_share, read off the objective's own geodesic queries (a frontier node
+  // with a path) instead of the share's distance field, which orientation never needs.
+  if (share.empty()) return fallback_command(view, i, parameters_);
   const Vec2 p = view.position(i);
   const HeadingObjective objective(view, i, parameters_);
+  if (objective.node_count() == 0) return fallback_command(view, i, parameters_);
   const double delta0 = view.heading(i);
   const double best = parameters_.heading_search == HeadingSearchMode::kLocal
                           ? objective.local_maximum(delta0)

@@ -89,7 +89,9 @@ class WorldSnapshot {
   /// s̃_i (frozen, see the file comment).
   const FrontierShare& share(std::size_t i) const { return shares_.at(i); }
   /// d_g(·, s̃_i), its nearest point and first waypoint (Remark 4.1); +∞ for an empty share.
-  const SegmentDistanceField& share_field(std::size_t i) const { return *fields_.at(i); }
+  /// Built on first use, once per robot (std::call_once, so thread-safe; copies of the
+  /// snapshot share the fields): strategies that never ask (orientation) never pay for it.
+  const SegmentDistanceField& share_field(std::size_t i) const;
 
  private:
   const MapIndices* indices_;
@@ -97,15 +99,15 @@ class WorldSnapshot {
   ExploredPredicate is_explored_;
   std::vector<Vec2> positions_;
   std::vector<FrontierShare> shares_;
-  std::vector<std::shared_ptr<const SegmentDistanceField>> fields_;
+  struct LazyFields;
+  std::shared_ptr<LazyFields> fields_;
 };
 
 /// The segments of a set of polylines (zero-length pieces dropped).
 std::vector<Segment2> polyline_segments(const std::vector<Polyline>& polylines);
 
-/// A snapshot plus the robots' current state: what Strategy::command reads. Builds the
-/// geodesic Voronoi partition of the current positions (one point-source distance field per
-/// robot). Immutable; keeps a reference to the snapshot, which must outlive it.
+/// A snapshot plus the robots' current state: what Strategy::command reads. Holds the
+/// geodesic Voronoi partition of the current positions. Immutable; keeps a reference to the snapshot, which must outlive it.
 class WorldView {
  public:
   /// \param headings  δ_i (rad); empty means all 0.
