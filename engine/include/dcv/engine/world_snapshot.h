@@ -107,7 +107,8 @@ class WorldSnapshot {
 std::vector<Segment2> polyline_segments(const std::vector<Polyline>& polylines);
 
 /// A snapshot plus the robots' current state: what Strategy::command reads. Holds the
-/// geodesic Voronoi partition of the current positions. Immutable; keeps a reference to the snapshot, which must outlive it.
+/// geodesic Voronoi partition of the current positions. Immutable; keeps a reference to the
+/// snapshot, which must outlive it.
 class WorldView {
  public:
   /// \param headings  δ_i (rad); empty means all 0.
