@@ -3,6 +3,7 @@ add_library(dcv_engine
   # map geometry (area, angles, δ-contraction, passages)
   src/map_geometry.cpp
   src/map_side.cpp
+  src/map_corners.cpp
   src/medial_axis.cpp
   src/contraction_passages.cpp
   src/contraction.cpp

@@ -38,6 +38,7 @@ dcv_add_test_suite(dcv_engine_tests
     engine/density_test.cpp
     engine/quadrature_test.cpp
     engine/map_geometry_test.cpp
+    engine/map_corners_test.cpp
     engine/contraction_test.cpp
     engine/library_passages_test.cpp
     engine/strategy_test.cpp

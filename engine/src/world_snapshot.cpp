@@ -29,6 +29,7 @@ MapIndices::MapIndices(PolygonMap map)
       visibility_(map_),
       contracted_(map_),
       geodesic_(map_),
+      corners_(map_),
       convex_(geodesic_.reflex_vertices().empty()) {}
 
 std::vector<Segment2> polyline_segments(const std::vector<Polyline>& polylines) {

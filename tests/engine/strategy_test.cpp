@@ -355,6 +355,38 @@ TEST(MinDistStrategy, WithEpsilonTheHeadingPassesTheCornerAtDistanceEpsilon) {
   expect_near(c.velocity_direction, rotated(u, -std::asin(0.1 / distance(Vec2{7, 3}, p))), 1e-12);
 }
 
+// A frontier end at a wall corner, with a shadow edge cast by that corner: the edge is
+// nearly collinear with p and the corner, so the turn of p → corner → the edge's other end
+// says nothing about the obstacle. The heading passes the corner away from the walls that
+// leave it (both left of the line from p: clockwise). Depot in continuous time: the turn
+// test sent the robot straight into the step, where sliding left it no motion.
+TEST(MinDistStrategy, WithEpsilonTheHeadingAtAFrontierEndPassesAwayFromTheWall) {
+  // The floor steps up from y = 0 to y = 0.05 at x = 2: the step's top corner w = (2, 0.05)
+  // is a reflex vertex; its edges go down to (2, 0) and right to (4, 0.05).
+  static const MapIndices step(
+      make_map({{0, 0}, {2, 0}, {2, 0.05}, {4, 0.05}, {4, 2}, {0, 2}}));
+  StrategyParameters params = defaults();
+  params.epsilon = 0.1;
+  const auto strategy = make_strategy(StrategyType::kMinDist, params);
+  const Vec2 w{2, 0.05};
+  struct Case {
+    Vec2 p;
+    Vec2 shadow_end;  // the frontier runs from w to here, on the floor
+  };
+  // On ∂Q_ε above the step, the shadow edge turning right by 0.03° (what the old turn test
+  // sent into the wall); and directly above the corner at distance ε.
+  for (const Case& k : {Case{{2.1, 0.15}, {1.9499, 0}}, Case{{2.1, 0.15}, {1.9501, 0}},
+                        Case{{2, 0.15}, {1.95, 0}}}) {
+    SCOPED_TRACE(k.p.x);
+    const WorldSnapshot snap(step, {{w, k.shadow_end}}, all_explored(), {k.p});
+    const Command c = strategy->command(WorldView(snap, {k.p}), 0);
+    expect_near(c.target, w, 1e-12);
+    // Tangent to the ε-circle about w on the side away from the step: from (2.1, 0.15)
+    // (45° off) and from (2, 0.15) (on the circle) both give −x.
+    expect_near(c.velocity_direction, {-1, 0}, 1e-12);
+  }
+}
+
 // ---------------------------------------------------------------- orientation
 
 TEST(OrientationStrategy, HeadingTowardASingleFrontierSegment) {

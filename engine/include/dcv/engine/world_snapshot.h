@@ -20,6 +20,7 @@
 #include "dcv/engine/density.h"
 #include "dcv/engine/explored_set.h"
 #include "dcv/engine/geodesic.h"
+#include "dcv/engine/map_corners.h"
 #include "dcv/engine/visibility.h"
 #include "dcv/engine/voronoi.h"
 #include "dcv/maps/polygon_map.h"
@@ -39,6 +40,8 @@ class MapIndices {
   const VisibilityIndex& visibility() const { return visibility_; }
   const ContractedVisibility& contracted() const { return contracted_; }
   const GeodesicMap& geodesic() const { return geodesic_; }
+  /// The walls at each vertex of Q (which way the ring's edges leave it).
+  const MapCorners& corners() const { return corners_; }
   /// Q is convex (a convex boundary and no obstacles), decided exactly: Q has no reflex
   /// vertex (GeodesicMap's exact classification). Selects eq. (4.1) over (4.22) by default.
   bool convex() const { return convex_; }
@@ -48,6 +51,7 @@ class MapIndices {
   VisibilityIndex visibility_;
   ContractedVisibility contracted_;
   GeodesicMap geodesic_;
+  MapCorners corners_;
   bool convex_;
 };
 
