@@ -38,6 +38,7 @@ add_library(dcv_engine
   src/strategy.cpp
   src/strategies/domains.cpp
   src/strategies/centroidal.cpp
+  src/strategies/corner_heading.cpp
   src/strategies/min_dist.cpp
   src/strategies/coverage.cpp
   src/strategies/orientation.cpp

@@ -451,6 +451,27 @@ TEST(OrientationStrategy, StarShapedTransformAroundTheCross) {
   EXPECT_NEAR(objective.derivative(c.heading), 0.0, 1e-9);
 }
 
+// With ε > 0 a node behind a corner w is seen along the first leg of its path in Q_ε: the
+// tangent to the ε-circle about w, on the side away from w's walls (as MinDist's heading).
+// A robot on ∂Q_ε just beside the corner then heads along the wall instead of into it
+// (the depot's orientation stall in continuous time). With ε = 0: δ* = ∠(w − p).
+TEST(OrientationStrategy, WithEpsilonNodesBehindACornerAreSeenAlongTheTangentPastIt) {
+  // Obstacle [1, 2] × [2, 3] in a 4 m room; the robot 0.1 m below its bottom edge, 0.01 m
+  // short of the corner w = (2, 2); the frontier on the obstacle's right, hidden by w.
+  static const MapIndices block(make_map(box(0, 0, 4, 4), {box(1, 2, 2, 3)}));
+  const Vec2 p{1.99, 1.9};
+  const WorldSnapshot snap(block, {{{2.02, 2.3}, {2.02, 2.9}}}, all_explored(), {p});
+  const WorldView view(snap, {p}, {1.0});
+  StrategyParameters params = defaults();
+  params.heading_search = HeadingSearchMode::kGlobal;
+  EXPECT_NEAR(OrientationDisCoverage(params).command(view, 0).heading, std::atan2(0.1, 0.01),
+              1e-8);
+  // ε = 0.1: every node's direction is e(p, w) turned clockwise by asin(0.1/|w − p|) =
+  // ∠(w − p), that is 0 (along the bottom edge, to the right).
+  params.epsilon = 0.1;
+  EXPECT_NEAR(OrientationDisCoverage(params).command(view, 0).heading, 0.0, 1e-8);
+}
+
 // ---------------------------------------------------------------- coverage
 
 TEST(CoverageStrategy, TwoRobotsInARectangleTargetTheCentroidsOfTheirHalves) {

@@ -4,71 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "corner_heading.h"
 #include "dcv/engine/strategies/centroidal.h"
-#include "dcv/maps/exact_orientation.h"
 
 namespace dcv {
-namespace {
 
-/// A frontier end that the explored set cut at a corner of Q lies within its wall margin η
-/// (≤ 1e-7 m, explored_set.h) and a lattice unit of that corner: the corner lookup's
-/// tolerance, m.
-constexpr double kCornerTolerance = 2e-7;
-
-/// Which way the heading from p passes the corner w on the way on to `next`: +1 keeps w on
-/// the robot's left (the heading turns clockwise off e(p, w)), −1 on its right, 0 straight
-/// at w. Decided with exact orientation predicates:
-///  1. The walls at w, when w is a vertex v of Q (MapCorners, within kCornerTolerance): if
-///     every edge leaving v lies left of the line from p through v, or on it beyond v, the
-///     obstacle at v is on the left and the heading passes v with v on its left, away from
-///     the obstacle; likewise on the right. This settles the frontier end at a corner, whose
-///     `next` (the frontier segment's other end) is no continuation of the path: a shadow
-///     edge cast by the corner is nearly collinear with p and w, so the turn below has no
-///     meaningful sign there, and the wrong side points into the wall, where the slide along
-///     it leaves no motion (the depot in continuous time, docs/real-maps.md).
-///  2. Otherwise (w inside an edge, walls on both sides of the line, or an edge running back
-///     toward p) the turn p → w → next decides: a shortest path bends round a reflex vertex
-///     with the obstacle inside the turn.
-int pass_side(Vec2 p, Vec2 w, Vec2 next, const MapCorners& corners) {
-  const std::vector<MapCorner> at_w = corners.near(w, kCornerTolerance);
-  if (!at_w.empty()) {
-    const Vec2 v = at_w.front().vertex;
-    bool left = false, right = false, undecided = false;
-    for (const MapCorner& corner : at_w) {
-      for (const Vec2 n : {corner.previous, corner.next}) {
-        switch (exact_orientation(p, v, n)) {
-          case CGAL::LEFT_TURN: left = true; break;
-          case CGAL::RIGHT_TURN: right = true; break;
-          default: undecided = undecided || dot(n - v, v - p) <= 0.0; break;
-        }
-      }
-    }
-    if (!undecided && left != right) return left ? 1 : -1;
-  }
-  switch (exact_orientation(p, w, next)) {
-    case CGAL::LEFT_TURN: return 1;
-    case CGAL::RIGHT_TURN: return -1;
-    default: return 0;
-  }
-}
-
-/// The first leg of the shortest path in Q_ε (ε > 0) past a point w that the path in Q
-/// bends at: the tangent from p to the circle of radius ε about w on the side `side`
-/// (pass_side; Q_ε's boundary is that circle at a reflex vertex, Cor. 2.1). Far from w it
-/// is nearly e(p, w); on the circle it is the tangent, so a robot on ∂Q_ε goes round the
-/// corner instead of pressing into it. Side 0 keeps e(p, w).
-Vec2 leg_past_corner(Vec2 p, Vec2 w, int side, double epsilon) {
-  const Vec2 to_w = w - p;
-  const double d = norm(to_w);
-  const Vec2 u = (1.0 / d) * to_w;
-  if (side == 0) return u;
-  // w on the left (side > 0): rotate e(p, w) clockwise by β.
-  const double beta = std::asin(std::min(1.0, epsilon / d)) * (side > 0 ? -1.0 : 1.0);
-  const double c = std::cos(beta), s = std::sin(beta);
-  return Vec2{c * u.x - s * u.y, s * u.x + c * u.y};
-}
-
-}  // namespace
+using corner_heading::leg_past_corner;
+using corner_heading::pass_side;
 
 MinDistStrategy::MinDistStrategy(StrategyParameters parameters)
     : parameters_(std::move(parameters)) {

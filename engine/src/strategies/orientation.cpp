@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 
+#include "corner_heading.h"
 #include "dcv/engine/star_domain_ops.h"
 #include "dcv/engine/strategies/centroidal.h"
 
@@ -33,22 +34,54 @@ double wrapped_angle(double beta, double delta) {
 
 /// d_g(p, q) and ∠e(p, q) (Def. 4.1, the transform q* = T_p(q)) from the robot's position
 /// p = source.source(); false if q == p or no path exists. `source` is null in a convex map.
-bool transform(const GeodesicSource* source, Vec2 p, Vec2 q, double& d, double& angle) {
-  if (!source) {
-    const Vec2 v = q - p;
-    d = norm(v);
-    if (!(d > 0)) return false;
-    angle = std::atan2(v.y, v.x);
+/// With ε > 0 (documented reading, docs/strategies.md) the direction of a node q behind a
+/// corner w (the path in Q bends there) is that of the first leg of the path in Q_ε: the
+/// tangent to the circle of radius ε about w, on the side away from the walls at w
+/// (corner_heading.h), as for MinDist. The direction of e(p, w) itself points into ∂Q_ε once
+/// the robot is near the corner, and a heading along a wall's normal leaves the wall slide
+/// no motion (the depot in continuous time, docs/real-maps.md). d stays d_g in Q.
+class NodeTransform {
+ public:
+  NodeTransform(const GeodesicSource* source, Vec2 p, double epsilon, const MapCorners& corners)
+      : source_(source), p_(p), epsilon_(epsilon), corners_(corners) {}
+
+  bool operator()(Vec2 q, double& d, double& angle) {
+    if (!source_) {
+      const Vec2 v = q - p_;
+      d = norm(v);
+      if (!(d > 0)) return false;
+      angle = std::atan2(v.y, v.x);
+      return true;
+    }
+    const GeodesicSource::Start s = source_->path_start(q);
+    if (!std::isfinite(s.length) || !(s.length > 0)) return false;
+    Vec2 e = s.first - p_;
+    if (!(norm(e) > 0)) return false;
+    if (epsilon_ > 0.0 && s.first != q) {
+      // The walls' side depends on the corner alone: nodes behind the same corner follow
+      // one another along the share, so the last corner's answer is kept.
+      if (!(has_corner_ && corner_ == s.first)) {
+        corner_ = s.first, has_corner_ = true;
+        corner_walls_ = corner_heading::walls_side(p_, corner_, corners_);
+      }
+      const int side =
+          corner_walls_ != 0 ? corner_walls_ : corner_heading::turn_side(p_, s.first, q);
+      e = corner_heading::leg_past_corner(p_, s.first, side, epsilon_);
+    }
+    d = s.length;
+    angle = std::atan2(e.y, e.x);
     return true;
   }
-  const GeodesicSource::Start s = source->path_start(q);
-  if (!std::isfinite(s.length) || !(s.length > 0)) return false;
-  const Vec2 e = s.first - p;
-  if (!(norm(e) > 0)) return false;
-  d = s.length;
-  angle = std::atan2(e.y, e.x);
-  return true;
-}
+
+ private:
+  const GeodesicSource* source_;
+  Vec2 p_;
+  double epsilon_;
+  const MapCorners& corners_;
+  bool has_corner_ = false;
+  Vec2 corner_{};
+  int corner_walls_ = 0;
+};
 
 template <class F>
 double golden_section_max(const F& h, double a, double b) {
@@ -98,7 +131,7 @@ HeadingObjective::HeadingObjective(const WorldView& view, std::size_t i,
   const double inv_two_sigma_sq = 1.0 / (2.0 * parameters.sigma * parameters.sigma);
   std::optional<GeodesicSource> source;
   if (!indices.convex()) source.emplace(indices.geodesic(), p);
-  const GeodesicSource* from = source ? &*source : nullptr;
+  NodeTransform transform(source ? &*source : nullptr, p, parameters.epsilon, indices.corners());
   for (const Segment2& s : polyline_segments(view.snapshot().share(i).pieces)) {
     const double len = distance(s.a, s.b);
     const int pieces = std::max(1, static_cast<int>(std::ceil(len / parameters.orientation_node_spacing)));
@@ -108,7 +141,7 @@ HeadingObjective::HeadingObjective(const WorldView& view, std::size_t i,
         const double t = (k + 0.5 * (1.0 + kNodes[n])) / pieces;
         const Vec2 q = s.a + t * (s.b - s.a);
         double d = 0, angle = 0;
-        if (!transform(from, p, q, d, angle)) continue;
+        if (!transform(q, d, angle)) continue;
         const double phi = parameters.prior_density ? parameters.prior_density->value(q) : 1.0;
         weight_.push_back(0.5 * h * kWeights[n] * phi * std::exp(-d * d * inv_two_sigma_sq));
         direction_.push_back(angle);
