@@ -7,8 +7,12 @@
 namespace dcv {
 
 double radial_distance(const RadialBound& bound, Vec2 p, double theta) {
+  if (bound.kind == RadialBound::Kind::kCircle) return bound.r;
+  return radial_distance(bound, p, Vec2{std::cos(theta), std::sin(theta)});
+}
+
+double radial_distance(const RadialBound& bound, Vec2 p, Vec2 u) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const Vec2 u{std::cos(theta), std::sin(theta)};
   switch (bound.kind) {
     case RadialBound::Kind::kCircle:
       return bound.r;

@@ -96,7 +96,7 @@ double GeodesicVoronoi::voronoi_radius(int i, const std::vector<VoronoiAnchor>& 
   const Vec2 u{std::cos(theta), std::sin(theta)};
   std::vector<std::pair<double, int>> roots;
   for (int k = 0; k < static_cast<int>(anchors.size()); ++k) {
-    const double t = radial_distance(anchors[k].bound(), pi, theta);
+    const double t = radial_distance(anchors[k].bound(), pi, u);
     if (t <= t_max) roots.push_back({t, k});
   }
   std::sort(roots.begin(), roots.end());

@@ -62,6 +62,10 @@ struct StarDomain {
 /// ρ of one bound along direction θ from p; +∞ where the ray never meets the curve.
 double radial_distance(const RadialBound& bound, Vec2 p, double theta);
 
+/// The same along the unit direction u = (cos θ, sin θ), for callers that evaluate many bounds
+/// along one ray (GeodesicVoronoi::voronoi_radius): the same doubles, one sincos per ray.
+double radial_distance(const RadialBound& bound, Vec2 p, Vec2 u);
+
 /// ρ of a sector's bound at θ, for integrating over the sector. A kDiskEntry sector of V*ε may
 /// stop where the ray becomes tangent to the ε-disk; near that end (and, for a sector only
 /// ~1e-5 rad wide next to the tangency, inside it) rounding can make the ray miss the disk
