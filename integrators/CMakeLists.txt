@@ -5,6 +5,7 @@ add_library(dcv_integrators
   src/closed_loop_model.cpp
   src/robot_dynamics.cpp
   src/random_starts.cpp
+  src/admissible_move.cpp
   src/exploration_loop.cpp
   src/discrete_run.cpp
   src/continuous_run.cpp

@@ -47,6 +47,7 @@ dcv_add_test_suite(dcv_engine_tests
 dcv_add_test_suite(dcv_integrators_tests
   SOURCES
     integrators/cvode_integrator_test.cpp
+    integrators/admissible_move_test.cpp
     integrators/exploration_test.cpp
     integrators/dynamics_test.cpp
     integrators/scenario_test.cpp

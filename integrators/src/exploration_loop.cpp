@@ -1,6 +1,8 @@
 // Shared machinery of the exploration runs (see exploration_loop.h).
 #include "exploration_loop.h"
 
+#include "dcv/integrators/admissible_move.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -166,25 +168,15 @@ bool ExplorationLoop::admissible(Vec2 from, Vec2 to) const {
 }
 
 Vec2 ExplorationLoop::admissible_move(Vec2 p, Vec2 d) const {
-  if (admissible(p, p + d)) return p + d;
-  for (int k = 1; k <= 5; ++k) {
-    const double a = k * std::numbers::pi / 12.0, c = std::cos(a), s = std::sin(a);
-    for (const double sign : {1.0, -1.0}) {
-      const Vec2 slide = c * Vec2{c * d.x - sign * s * d.y, sign * s * d.x + c * d.y};
-      if (admissible(p, p + slide)) return p + slide;
-    }
-  }
-  for (int k = 0; k < 30; ++k, d = 0.5 * d) {
-    if (admissible(p, p + d)) return p + d;
-  }
-  return p;
+  return dcv::admissible_move([this](Vec2 a, Vec2 b) { return admissible(a, b); }, p, d);
 }
 
 Vec2 ExplorationLoop::perturb(double t, std::size_t i, Vec2 p, const char* kind) {
   const double u = static_cast<double>(rng_() >> 11) * 0x1.0p-53;  // portable uniform [0,1)
   const double a = 2.0 * std::numbers::pi * u;
   const double m = config_.separatrix.perturbation;
-  const Vec2 q = admissible_move(p, Vec2{m * std::cos(a), m * std::sin(a)});
+  const Vec2 q = perturbation_move([this](Vec2 from, Vec2 to) { return admissible(from, to); },
+                                   p, Vec2{m * std::cos(a), m * std::sin(a)});
   trace_.events.push_back({t, kind, static_cast<int>(i),
                            "perturbed by " + std::to_string(distance(p, q)) + " m"});
   ++trace_.solver.separatrix_perturbations;

@@ -50,15 +50,14 @@ class ExplorationLoop {
   double stall_window() const;
 
   /// The seeded separatrix perturbation of robot i (Cor. 4.2/4.4): a random direction,
-  /// magnitude config.separatrix.perturbation, halved until p' is in Q_ε and [p, p'] ⊂ Q.
-  /// Returns p unchanged if 30 halvings do not succeed. Records the event.
+  /// magnitude config.separatrix.perturbation, moved by dcv::perturbation_move (slides and
+  /// halvings until p' is in Q_ε and [p, p'] ⊂ Q; the opposite direction if none is).
+  /// Returns p unchanged only if neither direction moves it. Records the event.
   /// `kind` names the event: "separatrix", or "stall_perturbation" for stall_kick().
   Vec2 perturb(double t, std::size_t i, Vec2 p, const char* kind = "separatrix");
 
-  /// p + d if that point is in Q_ε and [p, p + d] ⊂ Q; else, a step blocked by ∂Q_ε slides
-  /// along it: d rotated by ±15°, ±30°, …, ±75° and shortened to |d|·cos of the angle (the
-  /// projection of the step onto a wall at that angle), the smallest rotation first, the
-  /// counter-clockwise one first at equal angles; else d halved (≤ 30 times).
+  /// dcv::admissible_move with this run's admissible(): p + d, a slide along ∂Q_ε, or d
+  /// halved (admissible_move.h).
   Vec2 admissible_move(Vec2 p, Vec2 d) const;
 
   /// Before a run is declared stalled: the robots with frontier left in their cells, to be
