@@ -14,22 +14,32 @@ MapCorners::MapCorners(const PolygonMap& map) {
   };
   add_ring(map.boundary);
   for (const Ring& obstacle : map.obstacles) add_ring(obstacle);
-  std::sort(corners_.begin(), corners_.end(), [](const MapCorner& a, const MapCorner& b) {
+  std::stable_sort(corners_.begin(), corners_.end(), [](const MapCorner& a, const MapCorner& b) {
     return a.vertex.x < b.vertex.x || (a.vertex.x == b.vertex.x && a.vertex.y < b.vertex.y);
   });
 }
 
-std::vector<MapCorner> MapCorners::near(Vec2 q, double tolerance) const {
-  std::vector<MapCorner> found;
-  const auto first = std::lower_bound(
-      corners_.begin(), corners_.end(), q.x - tolerance,
-      [](const MapCorner& c, double x) { return c.vertex.x < x; });
-  for (auto it = first; it != corners_.end() && it->vertex.x <= q.x + tolerance; ++it) {
+std::span<const MapCorner> MapCorners::near(Vec2 q, double tolerance) const {
+  // Equal vertices are adjacent in the sorted array: the answer is one block of it.
+  const MapCorner* const begin = corners_.data();
+  const MapCorner* const end = begin + corners_.size();
+  const MapCorner* const first = std::lower_bound(
+      begin, end, q.x - tolerance, [](const MapCorner& c, double x) { return c.vertex.x < x; });
+  const MapCorner* block = nullptr;
+  const MapCorner* block_end = nullptr;
+  for (const MapCorner* it = first; it != end && it->vertex.x <= q.x + tolerance; ++it) {
     if (distance(it->vertex, q) > tolerance) continue;
-    if (!found.empty() && found.front().vertex != it->vertex) return {};  // ambiguous
-    found.push_back(*it);
+    if (block == nullptr) {
+      block = it;
+      block_end = it + 1;
+    } else if (it->vertex == block->vertex) {
+      block_end = it + 1;
+    } else {
+      return {};  // two different vertices within the tolerance: ambiguous
+    }
   }
-  return found;
+  if (block == nullptr) return {};
+  return {block, block_end};
 }
 
 }  // namespace dcv

@@ -23,11 +23,11 @@ PolygonMap touching_blocks() {
 TEST(MapCorners, EveryRingOccurrenceWithItsNeighbours) {
   const MapCorners corners(touching_blocks());
   EXPECT_EQ(corners.size(), 12u);
-  const std::vector<MapCorner> boundary = corners.near({10, 0}, 0.0);
+  const std::span<const MapCorner> boundary = corners.near({10, 0}, 0.0);
   ASSERT_EQ(boundary.size(), 1u);
   expect_corner(boundary[0], {10, 0}, {0, 0}, {10, 8});
   // The touching corner belongs to both obstacles.
-  const std::vector<MapCorner> shared = corners.near({4, 4}, 0.0);
+  const std::span<const MapCorner> shared = corners.near({4, 4}, 0.0);
   ASSERT_EQ(shared.size(), 2u);
   expect_corner(shared[0], {4, 4}, {3, 4}, {4, 3});
   expect_corner(shared[1], {4, 4}, {5, 4}, {4, 5});

@@ -3,14 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
+#include <span>
 
 #include "dcv/maps/exact_orientation.h"
 
 namespace dcv::corner_heading {
 
 int walls_side(Vec2 p, Vec2 w, const MapCorners& corners) {
-  const std::vector<MapCorner> at_w = corners.near(w, kCornerTolerance);
+  const std::span<const MapCorner> at_w = corners.near(w, kCornerTolerance);
   if (at_w.empty()) return 0;
   const Vec2 v = at_w.front().vertex;
   bool left = false, right = false;
@@ -36,9 +36,12 @@ int turn_side(Vec2 p, Vec2 w, Vec2 next) {
   }
 }
 
-int pass_side(Vec2 p, Vec2 w, Vec2 next, const MapCorners& corners) {
-  const int walls = walls_side(p, w, corners);
+int pass_side(int walls, Vec2 p, Vec2 w, Vec2 next) {
   return walls != 0 ? walls : turn_side(p, w, next);
+}
+
+int pass_side(Vec2 p, Vec2 w, Vec2 next, const MapCorners& corners) {
+  return pass_side(walls_side(p, w, corners), p, w, next);
 }
 
 Vec2 leg_past_corner(Vec2 p, Vec2 w, int side, double epsilon) {

@@ -32,6 +32,10 @@ int turn_side(Vec2 p, Vec2 w, Vec2 next);
 /// turn's sign there is rounding noise.
 int pass_side(Vec2 p, Vec2 w, Vec2 next, const MapCorners& corners);
 
+/// The same with the walls' side already known (walls = walls_side(p, w, corners)), for a
+/// caller that asks about many `next` behind one corner (orientation's frontier nodes).
+int pass_side(int walls, Vec2 p, Vec2 w, Vec2 next);
+
 /// The tangent from p to the circle of radius ε about w on side `side` (+1: w on the
 /// robot's left, e(p, w) turned clockwise by β = asin(min(1, ε/|w − p|)); −1 the other way;
 /// 0: e(p, w) itself). Q_ε's boundary is that circle at a reflex vertex (Cor. 2.1). \pre

@@ -64,8 +64,7 @@ class NodeTransform {
         corner_ = s.first, has_corner_ = true;
         corner_walls_ = corner_heading::walls_side(p_, corner_, corners_);
       }
-      const int side =
-          corner_walls_ != 0 ? corner_walls_ : corner_heading::turn_side(p_, s.first, q);
+      const int side = corner_heading::pass_side(corner_walls_, p_, s.first, q);
       e = corner_heading::leg_past_corner(p_, s.first, side, epsilon_);
     }
     d = s.length;
