@@ -10,8 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "dcv/engine/explored_set.h"
-#include "dcv/engine/world_snapshot.h"
+#include "dcv/engine/explored/explored_set.h"
+#include "dcv/engine/strategies/strategy_factory.h"
+#include "dcv/engine/strategies/world_snapshot.h"
 #include "dcv/integrators/exploration.h"
 #include "dcv/maps/map_io.h"
 

@@ -16,7 +16,7 @@
 #include <numbers>
 #include <vector>
 
-#include "dcv/engine/explored_set.h"
+#include "dcv/engine/explored/explored_set.h"
 #include "dcv/maps/generated_maps.h"
 
 namespace {

@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "dcv/engine/contracted_visibility.h"
-#include "dcv/engine/density.h"
-#include "dcv/engine/explored_set.h"
-#include "dcv/engine/geodesic.h"
-#include "dcv/engine/quadrature.h"
-#include "dcv/engine/visibility.h"
+#include "dcv/engine/visibility/contracted_visibility.h"
+#include "dcv/engine/domains/density.h"
+#include "dcv/engine/explored/explored_set.h"
+#include "dcv/engine/geodesic/geodesic.h"
+#include "dcv/engine/domains/quadrature.h"
+#include "dcv/engine/visibility/visibility.h"
 #include "dcv/maps/generated_maps.h"
 #include "dcv/maps/map_io.h"
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "dcv/engine/geodesic.h"
-#include "dcv/engine/voronoi.h"
+#include "dcv/engine/geodesic/geodesic.h"
+#include "dcv/engine/geodesic/voronoi.h"
 #include "dcv/maps/generated_maps.h"
 #include "dcv/maps/map_io.h"
 

@@ -12,9 +12,9 @@
 #include <random>
 #include <vector>
 
-#include "dcv/engine/density.h"
-#include "dcv/engine/quadrature.h"
-#include "dcv/engine/star_domain_ops.h"
+#include "dcv/engine/domains/density.h"
+#include "dcv/engine/domains/quadrature.h"
+#include "dcv/engine/domains/star_domain_ops.h"
 
 namespace dcv {
 namespace {

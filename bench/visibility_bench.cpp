@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "dcv/engine/contracted_visibility.h"
-#include "dcv/engine/visibility.h"
+#include "dcv/engine/visibility/contracted_visibility.h"
+#include "dcv/engine/visibility/visibility.h"
 #include "dcv/maps/generated_maps.h"
 #include "dcv/maps/map_io.h"
 #include "dcv/maps/kernel.h"

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "dcv/analysis/range_bounds.h"
-#include "dcv/engine/contraction.h"
-#include "dcv/engine/map_geometry.h"
+#include "dcv/engine/geometry/contraction.h"
+#include "dcv/engine/geometry/map_geometry.h"
 #include "dcv/maps/polygon_map.h"
 
 namespace dcv::cli {

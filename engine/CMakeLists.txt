@@ -1,42 +1,48 @@
 add_library(dcv_engine
-  src/radial_bound.cpp
-  # map geometry (area, angles, δ-contraction, passages)
-  src/map_geometry.cpp
-  src/map_side.cpp
-  src/map_corners.cpp
-  src/medial_axis.cpp
-  src/contraction_passages.cpp
-  src/contraction.cpp
-  # visibility
-  src/visibility_segments.cpp
-  src/visibility.cpp
-  src/visibility_clip.cpp
-  src/contracted_visibility.cpp
-  src/contracted_visibility_envelope.cpp
-  # geodesic distance and Voronoi
-  src/segment_visibility.cpp
-  src/geodesic_map.cpp
-  src/geodesic_segment_field.cpp
-  src/voronoi_convex.cpp
-  src/voronoi_geodesic.cpp
-  src/voronoi_cells.cpp
-  # densities and quadrature
-  src/star_domain_ops.cpp
-  src/star_domain_ops_clip.cpp
-  src/density.cpp
-  src/quadrature.cpp
-  src/quadrature_closed_form.cpp
-  src/quadrature_line.cpp
-  # explored set and frontier
-  src/explored_set.cpp
-  src/explored_set_free_space.cpp
-  src/explored_set_sensed.cpp
-  src/explored_set_lattice.cpp
-  src/frontier_split.cpp
-  # strategies
-  src/world_snapshot.cpp
-  src/strategy.cpp
-  src/strategies/domains.cpp
+  # Sub-modules, one folder each in src/, include/dcv/engine/ and tests/engine/
+  # (docs/architecture.md has the module map).
+  # geometry: map geometry (area, angles), exact sides, wall corners, medial axis,
+  # δ-contraction and passages
+  src/geometry/map_geometry.cpp
+  src/geometry/map_side.cpp
+  src/geometry/map_corners.cpp
+  src/geometry/medial_axis.cpp
+  src/geometry/contraction_passages.cpp
+  src/geometry/contraction.cpp
+  # visibility: bucketed map segments, visibility polygons V(p) and V*_r(p), clipping,
+  # contracted visibility in Q_ε
+  src/visibility/map_segments.cpp
+  src/visibility/visibility.cpp
+  src/visibility/visibility_clip.cpp
+  src/visibility/contracted_visibility.cpp
+  src/visibility/contracted_visibility_envelope.cpp
+  # geodesic: point-to-point visibility, geodesic distance, distance to frontier
+  # segments, Voronoi partitions
+  src/geodesic/point_visibility.cpp
+  src/geodesic/geodesic_map.cpp
+  src/geodesic/geodesic_segment_field.cpp
+  src/geodesic/voronoi_convex.cpp
+  src/geodesic/voronoi_geodesic.cpp
+  src/geodesic/voronoi_cells.cpp
+  # domains: star-shaped domains, densities, quadrature
+  src/domains/star_domain.cpp
+  src/domains/star_domain_ops.cpp
+  src/domains/star_domain_ops_clip.cpp
+  src/domains/density.cpp
+  src/domains/quadrature.cpp
+  src/domains/quadrature_closed_form.cpp
+  src/domains/quadrature_line.cpp
+  # explored: explored set S, free space, sensed polygons, frontier split
+  src/explored/explored_set.cpp
+  src/explored/explored_set_free_space.cpp
+  src/explored/explored_set_sensed.cpp
+  src/explored/explored_set_lattice.cpp
+  src/explored/frontier_split.cpp
+  # strategies: the frozen world, the interface, the factory, the laws
+  src/strategies/world_snapshot.cpp
+  src/strategies/strategy.cpp
+  src/strategies/strategy_factory.cpp
+  src/strategies/integration_domains.cpp
   src/strategies/centroidal.cpp
   src/strategies/corner_heading.cpp
   src/strategies/min_dist.cpp
@@ -52,5 +58,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET GLOBAL polyclipping)
 target_link_libraries(dcv_engine
   PUBLIC dcv::maps
-  PRIVATE CGAL::CGAL Boost::headers Eigen3::Eigen PkgConfig::POLYCLIPPING)
+  PRIVATE CGAL::CGAL Boost::headers PkgConfig::POLYCLIPPING)
 dcv_target_warnings(dcv_engine)

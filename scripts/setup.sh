@@ -6,12 +6,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(build-essential cmake libcgal-dev libboost-dev libeigen3-dev libgmp-dev libmpfr-dev
+packages=(build-essential cmake libcgal-dev libboost-dev libgmp-dev libmpfr-dev
           libpolyclipping-dev pkg-config libsundials-dev nlohmann-json3-dev libgtest-dev libcli11-dev libbenchmark-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# The schema test (scripts/validate_json_schemas.py) needs Python's jsonschema: Debian's
+# python3-jsonschema unless the module is already there (e.g. from pip).
+python3 -c 'import jsonschema' 2>/dev/null || missing+=(python3 python3-jsonschema)
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
   SUDO=""

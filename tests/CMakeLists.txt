@@ -1,10 +1,18 @@
 include(GoogleTest)
 
-# dcv_add_test_suite(name SOURCES... LIBS...): one executable per module folder.
+# dcv_add_test_suite(name LABEL l TIMEOUT s [PREFIX p] SOURCES... LIBS...): one executable per
+# module folder (two for integrators: the slow closed-loop runs apart). Labels (docs/testing.md):
+#   unit      one function or class against known answers, milliseconds
+#   scenario  short closed-loop runs and the CLI as a process, seconds
+#   slow      real maps and stress sweeps, tens of seconds each (`ctest -LE slow` skips them)
+# TIMEOUT is per test, in seconds of this machine's Release build; ten times that in the
+# sanitizer build (DCV_SANITIZE).
 function(dcv_add_test_suite name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT;PREFIX" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  # Shared test helpers: #include "support/…" (tests/support/).
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     DCV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DCV_CLI_PATH="$<TARGET_FILE:discoverage>")
@@ -12,11 +20,21 @@ function(dcv_add_test_suite name)
   # ctest names carry the module: `maps.Ring.ShoelaceAreaSignFollowsOrientation`, so that
   # `ctest -R 'maps|cli'` selects suites.
   string(REGEX REPLACE "^dcv_(.*)_tests$" "\\1." prefix ${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX ${prefix})
+  if(ARG_PREFIX)
+    set(prefix ${ARG_PREFIX})
+  endif()
+  set(timeout ${ARG_TIMEOUT})
+  if(DCV_SANITIZE)
+    math(EXPR timeout "${timeout} * 10")  # ASan + UBSan at -O1: 3–10× slower
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX ${prefix}
+    PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${timeout})
 endfunction()
 
-dcv_add_test_suite(dcv_maps_tests
+dcv_add_test_suite(dcv_maps_tests LABEL unit TIMEOUT 60
   SOURCES
+    maps/angles_test.cpp
+    maps/vec2_test.cpp
     maps/ring_test.cpp
     maps/map_io_test.cpp
     maps/grid_import_test.cpp
@@ -24,43 +42,47 @@ dcv_add_test_suite(dcv_maps_tests
     maps/map_limits_test.cpp
   LIBS dcv::maps)
 
-dcv_add_test_suite(dcv_engine_tests
+dcv_add_test_suite(dcv_engine_tests LABEL unit TIMEOUT 120
   SOURCES
-    engine/radial_bound_test.cpp
-    engine/visibility_test.cpp
-    engine/contracted_visibility_test.cpp
-    engine/geodesic_test.cpp
-    engine/voronoi_test.cpp
-    engine/explored_set_test.cpp
-    engine/explored_set_union_test.cpp
-    engine/explored_set_stress_test.cpp
-    engine/star_domain_ops_test.cpp
-    engine/density_test.cpp
-    engine/quadrature_test.cpp
-    engine/map_geometry_test.cpp
-    engine/map_corners_test.cpp
-    engine/contraction_test.cpp
-    engine/library_passages_test.cpp
-    engine/strategy_test.cpp
+    engine/domains/star_domain_test.cpp
+    engine/visibility/visibility_test.cpp
+    engine/visibility/contracted_visibility_test.cpp
+    engine/geodesic/geodesic_test.cpp
+    engine/geodesic/voronoi_test.cpp
+    engine/explored/explored_set_test.cpp
+    engine/explored/explored_set_union_test.cpp
+    engine/explored/explored_set_stress_test.cpp
+    engine/domains/star_domain_ops_test.cpp
+    engine/domains/density_test.cpp
+    engine/domains/quadrature_test.cpp
+    engine/geometry/map_geometry_test.cpp
+    engine/geometry/map_corners_test.cpp
+    engine/geometry/contraction_test.cpp
+    engine/geometry/library_passages_test.cpp
+    engine/strategies/strategy_test.cpp
   LIBS dcv::engine PkgConfig::POLYCLIPPING Boost::headers)
 
-dcv_add_test_suite(dcv_integrators_tests
+dcv_add_test_suite(dcv_integrators_tests LABEL scenario TIMEOUT 300
   SOURCES
     integrators/cvode_integrator_test.cpp
     integrators/admissible_move_test.cpp
     integrators/exploration_test.cpp
     integrators/dynamics_test.cpp
     integrators/scenario_test.cpp
+  LIBS dcv::integrators)
+
+dcv_add_test_suite(dcv_integrators_slow_tests LABEL slow TIMEOUT 600 PREFIX integrators.
+  SOURCES
     integrators/real_maps_test.cpp
     integrators/closed_loop_stress_test.cpp
   LIBS dcv::integrators)
 
-dcv_add_test_suite(dcv_analysis_tests
+dcv_add_test_suite(dcv_analysis_tests LABEL unit TIMEOUT 60
   SOURCES
     analysis/range_bounds_test.cpp
   LIBS dcv::analysis)
 
-dcv_add_test_suite(dcv_cli_tests
+dcv_add_test_suite(dcv_cli_tests LABEL scenario TIMEOUT 300
   SOURCES
     cli/cli_harness.cpp
     cli/cli_test.cpp
@@ -70,13 +92,28 @@ dcv_add_test_suite(dcv_cli_tests
   LIBS dcv_cli)
 add_dependencies(dcv_cli_tests discoverage)
 
+# What the CLI writes (library and imported maps, traces of every strategy and time mode)
+# against the JSON Schemas in docs/ (python3-jsonschema; skipped, exit 77, without it).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli.JsonSchemas.WrittenMapsAndTracesConform
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/validate_json_schemas.py
+            --cli $<TARGET_FILE:discoverage>)
+  set(schema_timeout 300)
+  if(DCV_SANITIZE)
+    set(schema_timeout 3000)
+  endif()
+  set_tests_properties(cli.JsonSchemas.WrittenMapsAndTracesConform PROPERTIES
+    LABELS scenario TIMEOUT ${schema_timeout} SKIP_RETURN_CODE 77)
+endif()
+
 # Hostile input (docs/fuzzing.md): one entry point per parser, shared by the seeded mutation
 # test (every build) and the libFuzzer programs (DCV_BUILD_FUZZERS, clang only).
 add_library(dcv_fuzz_targets STATIC fuzz/fuzz_targets.cpp)
 target_link_libraries(dcv_fuzz_targets PUBLIC dcv_cli)
 dcv_target_warnings(dcv_fuzz_targets)
 
-dcv_add_test_suite(dcv_fuzz_tests
+dcv_add_test_suite(dcv_fuzz_tests LABEL unit TIMEOUT 300
   SOURCES
     fuzz/mutator.cpp
     fuzz/mutation_test.cpp

@@ -6,6 +6,7 @@
 
 #include "dcv/engine/strategies/control_law.h"
 #include "dcv/integrators/exploration.h"
+#include "dcv/maps/angles.h"
 
 namespace dcv {
 
@@ -139,12 +140,6 @@ std::vector<double> pack_positions(const std::vector<Vec2>& positions) {
     x.push_back(p.y);
   }
   return x;
-}
-
-std::vector<Vec2> unpack_positions(std::span<const double> x) {
-  std::vector<Vec2> p(x.size() / 2);
-  for (std::size_t i = 0; i < p.size(); ++i) p[i] = Vec2{x[2 * i], x[2 * i + 1]};
-  return p;
 }
 
 ClosedLoopModel::ClosedLoopModel(const WorldSnapshot& snapshot, const Strategy& strategy,

@@ -1,6 +1,7 @@
 // Shared machinery of the exploration runs (see exploration_loop.h).
 #include "exploration_loop.h"
 
+#include "dcv/engine/strategies/strategy_factory.h"
 #include "dcv/integrators/admissible_move.h"
 
 #include <algorithm>

@@ -7,15 +7,10 @@
 #include <limits>
 #include <numbers>
 
+#include "dcv/maps/angles.h"
+
 namespace dcv {
 namespace {
-
-Vec2 closest_point_on_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a;
-  const double len2 = dot(d, d);
-  const double t = len2 > 0.0 ? std::clamp(dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
-  return a + t * d;
-}
 
 Vec2 saturate(Vec2 u, double limit) {
   const double len = norm(u);
@@ -24,19 +19,12 @@ Vec2 saturate(Vec2 u, double limit) {
 
 }  // namespace
 
-double wrap_angle(double angle) {
-  const double two_pi = 2.0 * std::numbers::pi;
-  double a = std::remainder(angle, two_pi);  // [−π, π]
-  if (a <= -std::numbers::pi) a += two_pi;
-  return a;
-}
-
 WallClearance wall_clearance(const PolygonMap& map, Vec2 p, double epsilon) {
   double best = std::numeric_limits<double>::infinity();
   Vec2 nearest = p;
   const auto scan = [&](const Ring& ring) {
     for (std::size_t k = 0; k < ring.size(); ++k) {
-      const Vec2 q = closest_point_on_segment(p, ring[k], ring[(k + 1) % ring.size()]);
+      const Vec2 q = nearest_on_segment(p, ring[k], ring[(k + 1) % ring.size()]);
       const double d = distance(p, q);
       if (d < best) {
         best = d;

@@ -1,11 +1,14 @@
 // `discoverage run`: outputs, determinism, bad input.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_harness.h"
 
@@ -50,6 +53,31 @@ TEST(CliRun, WritesTraceAndPictureAndSummary) {
   const std::string picture = slurp(svg);
   EXPECT_NE(picture.find("<svg"), std::string::npos);
   EXPECT_NE(picture.find("</svg>"), std::string::npos);
+  // Each robot is drawn as three concentric circles: sensing range r, integration range r̄
+  // and its marker, so 9 circles, in robot order, whose radii are in the ratio r : r̄.
+  std::vector<std::array<double, 3>> circles;  // cx, cy, r
+  for (std::size_t at = picture.find("<circle"); at != std::string::npos;
+       at = picture.find("<circle", at + 1)) {
+    const auto attribute = [&](const char* name) {
+      const std::size_t k = picture.find(std::string(" ") + name + "=\"", at);
+      return std::stod(picture.substr(k + std::strlen(name) + 3));
+    };
+    circles.push_back({attribute("cx"), attribute("cy"), attribute("r")});
+  }
+  ASSERT_EQ(circles.size(), 9u);
+  const double ratio = j["config"]["sensing_range"].get<double>() /
+                       j["config"]["integration_range"].get<double>();
+  for (std::size_t robot = 0; robot < 3; ++robot) {
+    const auto& sensing = circles[3 * robot];
+    const auto& integration = circles[3 * robot + 1];
+    const auto& marker = circles[3 * robot + 2];
+    EXPECT_EQ(sensing[0], marker[0]) << robot;
+    EXPECT_EQ(sensing[1], marker[1]) << robot;
+    EXPECT_EQ(integration[0], marker[0]) << robot;
+    EXPECT_NEAR(sensing[2] / integration[2], ratio, 1e-2 * ratio) << robot;
+  }
+  // Distinct robots sit at distinct points of the picture.
+  EXPECT_FALSE(circles[0][0] == circles[3][0] && circles[0][1] == circles[3][1]);
 }
 
 TEST(CliRun, SameConfigAndSeedGiveByteIdenticalTraces) {

@@ -12,6 +12,7 @@
 #include "dcv/integrators/cvode_integrator.h"
 #include "dcv/integrators/exploration.h"
 #include "dcv/integrators/robot_dynamics.h"
+#include "dcv/maps/angles.h"
 #include "dcv/maps/input_error.h"
 #include "dcv/maps/map_io.h"
 
@@ -59,13 +60,6 @@ std::vector<std::vector<double>> integrate(
     out.push_back(integrator.state());
   }
   return out;
-}
-
-TEST(RobotDynamics, WrapAngle) {
-  EXPECT_DOUBLE_EQ(wrap_angle(0.5), 0.5);
-  EXPECT_NEAR(wrap_angle(3 * std::numbers::pi / 2), -std::numbers::pi / 2, 1e-15);
-  EXPECT_DOUBLE_EQ(wrap_angle(-std::numbers::pi), std::numbers::pi);
-  EXPECT_NEAR(wrap_angle(7.0), 7.0 - 2 * std::numbers::pi, 1e-15);
 }
 
 TEST(RobotDynamics, WallClearanceInConvexRoom) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -77,7 +78,15 @@ INSTANTIATE_TEST_SUITE_P(
                       LibraryCase{"narrow_passage_0.6.json", 32.0 - 2 * 0.2 * 1.7, 12, {}, 1},
                       LibraryCase{"passage_1.2.json", 32.0 - 2 * 0.2 * 1.4, 12, {}, 2},
                       LibraryCase{"one_obstacle_10x6.json", 60.0 - 4.0, 4, {4}, 1},
-                      LibraryCase{"epuck_lab_1x1.json", 1.0 - (0.4 * 0.1 + 0.1 * 0.3), 4, {6}, 2}));
+                      LibraryCase{"epuck_lab_1x1.json", 1.0 - (0.4 * 0.1 + 0.1 * 0.3), 4, {6}, 2}),
+    // Test names by map file (Library/LibraryMap.…/four_rooms_15x10), not by parameter bytes.
+    [](const ::testing::TestParamInfo<LibraryCase>& info) {
+      std::string name = std::filesystem::path(info.param.file).stem().string();
+      for (char& ch : name) {
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      }
+      return name;
+    });
 
 TEST(MapIo, EitherOrientationIsAcceptedAndNormalised) {
   const PolygonMap m = parse_map(R"({"boundary": [[0,0],[0,6],[10,6],[10,0]],

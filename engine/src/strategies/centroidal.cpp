@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "dcv/engine/strategies/domains.h"
+#include "dcv/engine/strategies/integration_domains.h"
 
 namespace dcv {
 

@@ -1,5 +1,5 @@
 // The first leg of a path in Q_ε past a corner (corner_heading.h).
-#include "corner_heading.h"
+#include "strategies/corner_heading.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 /// directions of orientation's frontier nodes behind a corner (docs/strategies.md, "MinDist
 /// with ε > 0 moves in Q_ε"). Internal to the strategies.
 
-#include "dcv/engine/map_corners.h"
+#include "dcv/engine/geometry/map_corners.h"
 #include "dcv/maps/vec2.h"
 
 namespace dcv::corner_heading {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "dcv/engine/strategies/centroidal.h"
-#include "dcv/engine/strategies/domains.h"
-#include "quadrature_gauss_kronrod.h"
+#include "dcv/engine/strategies/integration_domains.h"
+#include "domains/quadrature_gauss_kronrod.h"
 
 namespace dcv {
 namespace {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "corner_heading.h"
+#include "strategies/corner_heading.h"
 #include "dcv/engine/strategies/centroidal.h"
 
 namespace dcv {

@@ -7,30 +7,16 @@
 #include <numbers>
 #include <optional>
 
-#include "corner_heading.h"
-#include "dcv/engine/star_domain_ops.h"
+#include "strategies/corner_heading.h"
+#include "dcv/engine/domains/star_domain_ops.h"
 #include "dcv/engine/strategies/centroidal.h"
+#include "dcv/maps/angles.h"
 
 namespace dcv {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kGoldenTolerance = 1e-10;
-
-/// α of (4.40): γ = β − δ shifted by multiples of 2π into [−π, π]. β and δ are angles in
-/// [−π, π] here, so one or two shifts suffice; std::remainder is the fallback for anything
-/// else (it was 28 % of a continuous orientation run as the only path).
-double wrapped_angle(double beta, double delta) {
-  double g = beta - delta;
-  if (g > kPi) g -= 2 * kPi;
-  else if (g < -kPi) g += 2 * kPi;
-  if (g > kPi || g < -kPi) {
-    g = std::remainder(g, 2 * kPi);
-    if (g < -kPi) g += 2 * kPi;
-    if (g > kPi) g -= 2 * kPi;
-  }
-  return g;
-}
 
 /// d_g(p, q) and ∠e(p, q) (Def. 4.1, the transform q* = T_p(q)) from the robot's position
 /// p = source.source(); false if q == p or no path exists. `source` is null in a convex map.
@@ -99,8 +85,6 @@ double golden_section_max(const F& h, double a, double b) {
   return 0.5 * (a + b);
 }
 
-double normalise(double delta) { return std::remainder(delta, 2 * kPi); }
-
 /// Polishes a maximiser x found by golden section (accurate only to ~√ε relative, H being
 /// flat at its maximum): bisection on the sign of H' (4.43) in [x − w, x + w] when H'
 /// changes from + to − there, to 1e-13 rad.
@@ -153,7 +137,7 @@ double HeadingObjective::value(double delta) const {
   const double inv = 1.0 / (2.0 * theta_ * theta_);
   double sum = 0;
   for (std::size_t k = 0; k < weight_.size(); ++k) {
-    const double a = wrapped_angle(direction_[k], delta);
+    const double a = wrap_angle(direction_[k] - delta);
     sum += weight_[k] * std::exp(-a * a * inv);
   }
   return sum;
@@ -163,7 +147,7 @@ double HeadingObjective::derivative(double delta) const {
   const double inv = 1.0 / (2.0 * theta_ * theta_);
   double sum = 0;
   for (std::size_t k = 0; k < weight_.size(); ++k) {
-    const double a = wrapped_angle(direction_[k], delta);
+    const double a = wrap_angle(direction_[k] - delta);
     sum += weight_[k] * a / (theta_ * theta_) * std::exp(-a * a * inv);
   }
   return sum;
@@ -177,7 +161,7 @@ double HeadingObjective::local_maximum(double delta0) const {
   double s = g0 > 0 ? 1.0 : -1.0;
   if (g0 == 0.0) {  // flat, a critical point, or symmetric: probe both sides
     const double up = h(delta0 + step), down = h(delta0 - step);
-    if (up <= h_prev && down <= h_prev) return normalise(delta0);
+    if (up <= h_prev && down <= h_prev) return wrap_angle(delta0);
     s = up >= down ? 1.0 : -1.0;
   }
   const int max_steps = static_cast<int>(std::ceil(2 * kPi / step)) + 1;
@@ -187,11 +171,11 @@ double HeadingObjective::local_maximum(double delta0) const {
     if (h_next < h_prev) {
       const double a = std::min(prev - s * step, next), b = std::max(prev - s * step, next);
       const auto dh = [this](double d) { return derivative(d); };
-      return normalise(polish(dh, golden_section_max(h, a, b), 1e-6));
+      return wrap_angle(polish(dh, golden_section_max(h, a, b), 1e-6));
     }
     prev = next, h_prev = h_next;
   }
-  return normalise(delta0);  // H constant along the whole circle
+  return wrap_angle(delta0);  // H constant along the whole circle
 }
 
 double HeadingObjective::global_maximum() const {
@@ -205,7 +189,7 @@ double HeadingObjective::global_maximum() const {
   }
   const auto h = [this](double d) { return value(d); };
   const auto dh = [this](double d) { return derivative(d); };
-  return normalise(polish(dh, golden_section_max(h, best - step, best + step), 1e-6));
+  return wrap_angle(polish(dh, golden_section_max(h, best - step, best + step), 1e-6));
 }
 
 OrientationDisCoverage::OrientationDisCoverage(StrategyParameters parameters)

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "dcv/engine/explored_set.h"
-#include "dcv/engine/strategy.h"
-#include "dcv/engine/world_snapshot.h"
+#include "dcv/engine/explored/explored_set.h"
+#include "dcv/engine/strategies/strategy.h"
+#include "dcv/engine/strategies/world_snapshot.h"
 #include "dcv/integrators/ode_system.h"
 #include "dcv/integrators/robot_dynamics.h"
 #include "dcv/integrators/run_config.h"
@@ -121,9 +121,8 @@ class ClosedLoopModel final : public OdeSystem {
   double threshold_;
 };
 
-/// Packs / unpacks the ODE state.
+/// Packs the positions into the ODE state (x, y per robot).
 std::vector<double> pack_positions(const std::vector<Vec2>& positions);
-std::vector<Vec2> unpack_positions(std::span<const double> x);
 
 /// Is p in Q_ε: strictly inside Q (exact locate) and dist(p, ∂Q) ≥ ε?
 bool in_q_epsilon(const MapIndices& indices, Vec2 p, double epsilon);

@@ -11,9 +11,6 @@
 
 namespace dcv {
 
-/// δ wrapped into (−π, π].
-double wrap_angle(double angle);
-
 /// How far p is from leaving Q_ε: `clearance` = d(p, ∂Q) − ε (m, over every edge of the boundary
 /// and the obstacles), `normal` the unit vector from the nearest wall point toward p (the
 /// direction away from that wall; zero if p is on the wall). Numerical (double arithmetic, no

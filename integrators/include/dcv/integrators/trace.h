@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "dcv/engine/strategy.h"
+#include "dcv/engine/strategies/strategy.h"
 #include "dcv/maps/vec2.h"
 
 namespace dcv {

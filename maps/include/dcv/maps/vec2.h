@@ -4,7 +4,8 @@
 ///
 /// Map files store coordinates as doubles; every double is exactly representable in
 /// CGAL's exact kernels, so code that needs exact predicates converts a `Vec2` to
-/// `dcv::Point` (see engine's private kernel header) without losing anything.
+/// `dcv::Point` (`dcv/maps/kernel.h`, included from .cpp files only) or calls
+/// `exact_orientation` (`dcv/maps/exact_orientation.h`) without losing anything.
 /// Keeping this type free of CGAL keeps CGAL headers out of widely included headers.
 
 #include <cmath>
@@ -31,14 +32,23 @@ constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
 
+/// The point of the closed segment [a, b] nearest to q (a == b allowed), in double
+/// precision. Where the projection clamps, the end point itself (b, not a + 1·(b − a)), so
+/// that a caller may compare the answer with a or b exactly (MinDist does).
+inline Vec2 nearest_on_segment(Vec2 q, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double len2 = dot(d, d);
+  if (len2 == 0.0) return a;
+  const double t = dot(q - a, d) / len2;
+  if (!(t > 0.0)) return a;
+  if (!(t < 1.0)) return b;
+  return a + t * d;
+}
+
 /// Euclidean distance from p to the closed segment [a, b] (a == b allowed), in double
 /// precision: a measure, never a topological decision.
 inline double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a;
-  const double len2 = dot(d, d);
-  double t = len2 > 0.0 ? dot(p - a, d) / len2 : 0.0;
-  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-  return distance(p, a + t * d);
+  return distance(p, nearest_on_segment(p, a, b));
 }
 
 }  // namespace dcv

@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "dcv/engine/density.h"
-#include "dcv/engine/quadrature.h"
-#include "dcv/engine/star_domain.h"
-#include "dcv/engine/strategy.h"
+#include "dcv/engine/domains/density.h"
+#include "dcv/engine/domains/quadrature.h"
+#include "dcv/engine/domains/star_domain.h"
+#include "dcv/engine/strategies/strategy.h"
 
 namespace dcv {
 

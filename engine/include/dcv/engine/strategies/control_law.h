@@ -4,7 +4,7 @@
 /// block of Fig. 4.8). The unicycle and double-integrator models, which have state of their
 /// own, are the time loop's business; they track `Command::velocity_direction`.
 
-#include "dcv/engine/strategy.h"
+#include "dcv/engine/strategies/strategy.h"
 #include "dcv/maps/vec2.h"
 
 namespace dcv {

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "dcv/engine/strategy.h"
+#include "dcv/engine/strategies/strategy.h"
 
 namespace dcv {
 

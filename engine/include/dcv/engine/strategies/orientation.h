@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dcv/engine/strategy.h"
+#include "dcv/engine/strategies/strategy.h"
 
 namespace dcv {
 
@@ -41,7 +41,7 @@ class HeadingObjective {
 };
 
 /// Orientation-based DisCoverage. Command: heading = δ*, velocity_direction = step = u(δ*),
-/// H = H_orient,i(δ*) by the adaptive line integral (quadrature.h line_integral) over s̃_i,
+/// H = H_orient,i(δ*) by HeadingObjective's fixed Gauss–Legendre nodes on s̃_i (above),
 /// gradient_norm = |∂H/∂δ| at the robot's current heading, target = p + ρ·u(δ*) with ρ the
 /// r̄-limited free range along δ* in Q_ε. Empty share → fallback. φ = prior_density or 1
 /// (Remark 4.15).

@@ -1,0 +1,140 @@
+#pragma once
+/// \file
+/// Exploration and coverage strategies: one small interface (STYLE.md §4), siblings under
+/// engine/include/dcv/engine/strategies/. A strategy maps a WorldView (snapshot + current
+/// positions and headings) and a robot index to a Command: what the robot's control law
+/// (strategies/control_law.h) needs to compute ṗ_i. See docs/strategies.md.
+///
+/// Strategies are immutable (their parameters are fixed at construction) and hold no caches:
+/// `command` is const and may be called from several threads on the same object.
+
+#include <memory>
+#include <string>
+
+#include "dcv/engine/domains/density.h"
+#include "dcv/engine/domains/quadrature.h"
+#include "dcv/engine/strategies/world_snapshot.h"
+#include "dcv/maps/vec2.h"
+
+namespace dcv {
+
+/// Whether the robot explores its own frontier share or, having none, does the fallback
+/// centroidal search (sections 4.2.5, 5.2.2). Coverage strategies always report kExplore.
+enum class RobotMode { kExplore, kFallback };
+
+/// The per-robot result of a strategy, for robot i at position p.
+struct Command {
+  RobotMode mode = RobotMode::kExplore;
+  /// What the robot steers for: the weighted centroid m_φ (centroidal, fallback, coverage
+  /// cover/limited), the nearest frontier point q* (MinDist), p + ρ·u(δ*) with ρ the free
+  /// range along the heading (orientation), p + step (coverage area).
+  Vec2 target{};
+  /// u of section 5.2 before normalisation: m_φ − p (centroidal (4.7)/(4.23) with the 2A_φ
+  /// folded into the gain, fallback, coverage cover/limited (3.16)/(3.22)); for the negative
+  /// density (4.6) (A_φ < 0) the sign follows the true gradient: sign(A_φ)·(m_φ − p);
+  /// T_p(q*) − p = d_g(p, q*)·e(p, q*) (MinDist, Def. 4.1); u(δ*) (orientation, 4.44);
+  /// −∂H_area/∂p (coverage area (3.19), nothing to fold).
+  Vec2 step{};
+  /// step/‖step‖, or zero when step is zero (an equilibrium).
+  Vec2 velocity_direction{};
+  /// ∂H_i/∂p_i as the thesis writes it before folding: 2A_φ(D)(p − m_φ(D)) (Cortés et al.:
+  /// H = Σ∫_D ‖q − p‖² φ dq ⇒ ∂H/∂p = 2A_φ(p − m_φ)); −e(p, q*) for MinDist
+  /// (∂d_g(p, q*)/∂p); (3.19) for coverage area; zero for orientation (its variable is δ).
+  Vec2 gradient{};
+  /// ‖gradient‖; for orientation |∂H_orient/∂δ| at the robot's current heading (4.43).
+  double gradient_norm = 0.0;
+  /// H_i: J_φ(D, p) = ∫_D ‖q − p‖² φ dq (first term of (4.1)/(4.22), (3.14), (3.21); the
+  /// r̄²·A_φ(V_i \ D) term of (4.1)/(3.21) is not computed: it does not enter the gradient);
+  /// d_g(p, q*) for MinDist; H_orient,i(δ*) (4.39)/(4.49); −A_φ(V_i ∩ B̄(p, r)) (3.18).
+  double H = 0.0;
+  /// δ* for orientation; otherwise the direction of `step` (atan2), or the robot's current
+  /// heading when step is zero.
+  double heading = 0.0;
+  /// Length of the robot's frontier share s̃_i (m); 0 for coverage.
+  double frontier_length = 0.0;
+  /// A_φ(D) of the integration domain (0 for MinDist and orientation).
+  double mass = 0.0;
+};
+
+/// How far a command is from an equilibrium ∂H_i/∂p_i = 0, as the separatrix event
+/// (Cor. 4.2/4.4) measures it: with a mass A_φ ≠ 0 (centroidal, fallback, coverage) the
+/// distance to the weighted centroid ‖m_φ − p‖ = ‖∂H/∂p‖/(2|A_φ|) in metres — scale-free,
+/// whereas ‖∂H/∂p‖ itself shrinks with the density (exp(−d_g²/2σ²) of (4.5) is ~1e-7 at
+/// d_g = 11 m, σ = 2 m) and falls below any fixed threshold far from the frontier although
+/// the centroid is well off p; otherwise (MinDist, orientation) ‖gradient‖ as reported.
+inline double equilibrium_measure(const Command& c) {
+  return c.mass != 0.0 ? norm(c.step) : c.gradient_norm;
+}
+
+/// The density of the centroidal DisCoverage objective.
+enum class FrontierDensityKind {
+  kGaussian,          ///< (4.5): exp(−d_g²/2σ²) in S, 1 outside
+  kNegativeDistance,  ///< (4.6): −d_g
+};
+/// How δ* is found (Remark 4.17, Fig. 4.24).
+enum class HeadingSearchMode {
+  kLocal,   ///< follow the local maximum uphill from the current heading δ_i
+  kGlobal,  ///< global maximum: dense scan, then golden-section refinement
+};
+/// Which integration domain the centroidal strategies use.
+enum class DomainModel {
+  kAuto,        ///< (4.1)/(3.21) r̄-limited Voronoi cell if Q is convex, else (4.21)/(4.22)
+  kVoronoi,     ///< V_{i,r̄} of (4.2) (convex maps only; ε ignored)
+  kVisibility,  ///< V*ε_{i,r̄} of (4.21) ∩ geodesic Voronoi cell
+};
+
+/// Parameters of all strategies (engine's own struct: engine does not see the run config).
+struct StrategyParameters {
+  double integration_range = 0.5;  ///< r̄, m (also the range r of H_area / H_lim)
+  double epsilon = 0.0;            ///< ε, m
+  double sigma = 2.0;              ///< σ, m: density (4.5) and distance component of (4.41)
+  double theta = 0.5;              ///< θ, rad: opening angle of (4.41)
+  FrontierDensityKind density = FrontierDensityKind::kGaussian;
+  HeadingSearchMode heading_search = HeadingSearchMode::kLocal;
+  DomainModel domain = DomainModel::kAuto;
+  QuadratureTolerance quadrature{};
+  /// Largest angular step (rad) at which the active Voronoi anchor is sampled along the
+  /// domain boundary in nonconvex maps (switch angles are then bisected to 1e-12 rad); an
+  /// anchor active on a shorter angular interval than this may be missed.
+  double voronoi_angular_step = 0.02;
+  /// Longest piece (m) of the fixed Gauss–Legendre rule over s̃_i used to search δ*.
+  double orientation_node_spacing = 0.05;
+  /// A-priori density φ(q) of the orientation objective (Remark 4.15); null: φ ≡ 1.
+  std::shared_ptr<const Density> prior_density;
+  /// Density of the coverage objectives (section 3.1); null: φ ≡ 1.
+  std::shared_ptr<const Density> coverage_density;
+};
+
+/// Throws std::invalid_argument naming the first impossible field (r̄ ≤ 0 — +∞ allowed —,
+/// ε < 0, σ ≤ 0, θ ≤ 0, steps ≤ 0, non-finite values).
+void validate(const StrategyParameters& parameters);
+
+/// The interface (STYLE.md §4): public non-virtual `command` checks, private `do_command`
+/// computes.
+class Strategy {
+ public:
+  virtual ~Strategy() = default;
+  /// The command of robot i. Checks that i is a robot of the view and that the robot is not
+  /// outside Q (ContractedVisibility and the geodesic queries refine this with typed errors
+  /// of their own); the result is checked to be finite.
+  /// \throws std::out_of_range for a bad index; std::invalid_argument outside Q.
+  Command command(const WorldView& view, std::size_t i) const;
+  /// Stable name ("centroidal", "orientation", "mindist", "fallback", "coverage-cover", …).
+  std::string name() const { return do_name(); }
+
+ private:
+  virtual Command do_command(const WorldView& view, std::size_t i) const = 0;
+  virtual std::string do_name() const = 0;
+};
+
+enum class StrategyType {
+  kCentroidal,       ///< centroidal DisCoverage (4.1)/(4.22), gradient (4.7)/(4.23)
+  kOrientation,      ///< orientation DisCoverage (4.39)/(4.49), heading law (4.44)
+  kMinDist,          ///< section 5.2.1
+  kFallback,         ///< unlimited centroidal search, sections 4.2.5, 5.2.2
+  kCoverageCover,    ///< H_cover (3.14), gradient (3.16)
+  kCoverageArea,     ///< H_area (3.18), gradient (3.19)
+  kCoverageLimited,  ///< H_lim (3.21), gradient (3.22)
+};
+
+}  // namespace dcv

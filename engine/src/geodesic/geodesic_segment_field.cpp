@@ -1,0 +1,252 @@
+// The modified distance transform of Remark 4.1: geodesic distance to a set of segments.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geodesic/geodesic_impl.h"
+
+namespace dcv {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kLeafSize = 4;
+
+/// Euclidean length without hypot's overflow guard (map coordinates are metres, far from
+/// overflow); this is the innermost operation of every density evaluation.
+double length(Vec2 a, Vec2 b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+/// Distance from q to the axis-aligned box [lo, hi]: a lower bound of the distance to
+/// anything inside it.
+double box_distance(const SegmentDistanceField::BoxNode& b, Vec2 q) {
+  const double dx = std::max({b.lo.x - q.x, 0.0, q.x - b.hi.x});
+  const double dy = std::max({b.lo.y - q.y, 0.0, q.y - b.hi.y});
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+/// An entry of the best-first search, cheapest first: a box of the hierarchy (`box` ≥ 0,
+/// `length` a lower bound), a reflex vertex (`node` ≥ 0, length D(v) + |x − v|), or a
+/// straight connection to `point` on segment `segment` (`nearest` marks the segment's
+/// nearest point, whose failure brings in the two endpoints).
+struct Entry {
+  double length;
+  Vec2 point;
+  int segment;
+  int node;
+  int box;
+  bool nearest;
+};
+struct Later {
+  bool operator()(const Entry& a, const Entry& b) const { return a.length > b.length; }
+};
+
+/// Builds the hierarchy over `order[first, first + count)` by median splits along the
+/// longer side of the box of segment midpoints; returns the node index.
+int build_boxes(const std::vector<Segment2>& segs, std::vector<int>& order, int first, int count,
+                std::vector<SegmentDistanceField::BoxNode>& boxes) {
+  SegmentDistanceField::BoxNode node;
+  node.lo = {kInf, kInf};
+  node.hi = {-kInf, -kInf};
+  Vec2 mid_lo{kInf, kInf}, mid_hi{-kInf, -kInf};
+  for (int k = first; k < first + count; ++k) {
+    const Segment2& s = segs[order[k]];
+    node.lo = {std::min({node.lo.x, s.a.x, s.b.x}), std::min({node.lo.y, s.a.y, s.b.y})};
+    node.hi = {std::max({node.hi.x, s.a.x, s.b.x}), std::max({node.hi.y, s.a.y, s.b.y})};
+    const Vec2 m = 0.5 * (s.a + s.b);
+    mid_lo = {std::min(mid_lo.x, m.x), std::min(mid_lo.y, m.y)};
+    mid_hi = {std::max(mid_hi.x, m.x), std::max(mid_hi.y, m.y)};
+  }
+  node.first = first;
+  node.count = count;
+  const int index = static_cast<int>(boxes.size());
+  boxes.push_back(node);
+  if (count <= kLeafSize) return index;
+  const bool split_x = mid_hi.x - mid_lo.x >= mid_hi.y - mid_lo.y;
+  const auto key = [&](int s) {
+    const Vec2 m = segs[s].a + segs[s].b;
+    return split_x ? m.x : m.y;
+  };
+  const int half = count / 2;
+  // Ties broken by index so that the hierarchy (and every query result) is deterministic.
+  std::nth_element(order.begin() + first, order.begin() + first + half,
+                   order.begin() + first + count, [&](int a, int b) {
+                     const double ka = key(a), kb = key(b);
+                     return ka < kb || (ka == kb && a < b);
+                   });
+  const int left = build_boxes(segs, order, first, half, boxes);
+  const int right = build_boxes(segs, order, first + half, count - half, boxes);
+  boxes[index].left = left;
+  boxes[index].right = right;
+  return index;
+}
+
+}  // namespace
+
+/// Best-first search for the cheapest connection from x accepted by `accept`: straight to a
+/// segment point, or (with_nodes) via a reflex vertex with its precomputed D(v). Entries come
+/// off the heap in order of length; a box's length bounds everything inside it from below,
+/// so the first accepted candidate is the cheapest accepted one — the same answer as
+/// scanning every segment. Candidates longer than `cutoff` are not considered (the result
+/// is then +∞).
+template <class Accept>
+SegmentDistance SegmentDistanceField::nearest_accepted(Vec2 x, bool with_nodes,
+                                                       Accept&& accept, double cutoff) const {
+  const GeodesicMap::Impl& m = map_->impl();
+  std::vector<Entry> heap;
+  heap.reserve(64 + (with_nodes ? m.n : 0));
+  if (!boxes_.empty()) heap.push_back({box_distance(boxes_[0], x), {}, -1, -1, 0, false});
+  if (with_nodes) {
+    for (int v = 0; v < m.n; ++v) {
+      if (node_distance_[v] < kInf) {
+        heap.push_back({node_distance_[v] + length(x, m.nodes[v]), m.nodes[v], -1, v, -1, false});
+      }
+    }
+  }
+  std::make_heap(heap.begin(), heap.end(), Later{});
+  const auto push = [&heap](const Entry& e) {
+    heap.push_back(e);
+    std::push_heap(heap.begin(), heap.end(), Later{});
+  };
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), Later{});
+    const Entry e = heap.back();
+    heap.pop_back();
+    if (e.length > cutoff) break;  // every remaining entry is at least as long
+    if (e.box >= 0) {
+      const BoxNode& b = boxes_[e.box];
+      if (b.left < 0) {
+        for (int k = b.first; k < b.first + b.count; ++k) {
+          const int s = order_[k];
+          const Vec2 y = nearest_on_segment(x, segments_[s].a, segments_[s].b);
+          push({length(x, y), y, s, -1, -1, true});
+        }
+      } else {
+        push({box_distance(boxes_[b.left], x), {}, -1, -1, b.left, false});
+        push({box_distance(boxes_[b.right], x), {}, -1, -1, b.right, false});
+      }
+      continue;
+    }
+    if (accept(e.point, e.node)) {
+      if (e.node >= 0) {
+        return {e.length, node_target_[e.node], e.point, node_segment_[e.node]};
+      }
+      return {e.length, e.point, e.point, e.segment};
+    }
+    if (e.nearest) {
+      // The nearest point is hidden or unusable: the endpoints are the remaining straight
+      // candidates of this segment (an occlusion point is reached via a reflex vertex).
+      for (Vec2 end : {segments_[e.segment].a, segments_[e.segment].b}) {
+        if (end == e.point) continue;
+        push({length(x, end), end, e.segment, -1, -1, false});
+      }
+    }
+  }
+  return {kInf, {}, {}, -1};
+}
+
+SegmentDistanceField::SegmentDistanceField(const GeodesicMap& map, std::vector<Segment2> segments)
+    : map_(&map), segments_(std::move(segments)) {
+  const GeodesicMap::Impl& m = map.impl();
+  order_.resize(segments_.size());
+  for (std::size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<int>(k);
+  if (!segments_.empty()) {
+    boxes_.reserve(2 * segments_.size() / kLeafSize + 2);
+    build_boxes(segments_, order_, 0, static_cast<int>(segments_.size()), boxes_);
+  }
+  // D(v) = min_w d(v, w) + init(w) over the reflex vertices w, init(w) the shortest visible
+  // straight connection from w to a segment that leaves w tangentially (a path that bends at
+  // w does so). Most of the cost is init(w) (visibility tests of long segments), so it is
+  // computed only where it can matter: with T(v) the minimum over the vertices done so far,
+  // init(w) ≥ e(w) = |w − nearest segment point|, and T(w) < e(w) means that for every v
+  //   d(v, w) + init(w) > d(v, w) + T(w) ≥ T(v)      (T(w) = d(w, u) + init(u), triangle
+  // inequality of the shortest-path table), so w cannot change any D(v) and is skipped; the
+  // others search only up to T(w). Vertices are taken nearest the segments first, which
+  // gives small T early. Ties go to the smaller w, as a scan of every w in index order did.
+  node_distance_.assign(m.n, kInf);
+  node_target_.assign(m.n, Vec2{});
+  node_segment_.assign(m.n, -1);
+  std::vector<int> source(m.n, -1);
+  std::vector<std::pair<double, int>> by_bound;
+  by_bound.reserve(m.n);
+  for (int w = 0; w < m.n; ++w) {
+    const Straight e = nearest_straight(m.nodes[w]);
+    if (e.segment >= 0) by_bound.push_back({e.length, w});
+  }
+  std::sort(by_bound.begin(), by_bound.end());
+  for (const auto& [bound, w] : by_bound) {
+    if (node_distance_[w] < bound) continue;
+    const Vec2 x = m.nodes[w];
+    const double cutoff = node_distance_[w];
+    const SegmentDistance c = nearest_accepted(
+        x, false, [&](Vec2 point, int) { return m.tangent(w, point) && m.vis.visible(x, point); },
+        cutoff);
+    if (!(c.distance < kInf)) continue;
+    const double* d_to_w = m.d_to(w);
+    for (int v = 0; v < m.n; ++v) {
+      const double l = d_to_w[v] + c.distance;
+      if (l < node_distance_[v] || (l == node_distance_[v] && w < source[v])) {
+        node_distance_[v] = l, node_target_[v] = c.nearest, node_segment_[v] = c.segment;
+        source[v] = w;
+      }
+    }
+  }
+}
+
+/// The Euclidean-nearest point of the segments to x (depth-first branch and bound over
+/// the hierarchy, nearer child first); segment −1 if there are no segments.
+SegmentDistanceField::Straight SegmentDistanceField::nearest_straight(Vec2 x) const {
+  Straight best{kInf, {}, -1};
+  if (boxes_.empty()) return best;
+  struct Pending {
+    int box;
+    double bound;
+  };
+  Pending stack[64];  // depth of a median-split hierarchy: log2(|segments| / kLeafSize) + 1
+  int top = 0;
+  stack[top++] = {0, box_distance(boxes_[0], x)};
+  while (top > 0) {
+    const Pending p = stack[--top];
+    if (p.bound >= best.length) continue;
+    const BoxNode& b = boxes_[p.box];
+    if (b.left < 0) {
+      for (int k = b.first; k < b.first + b.count; ++k) {
+        const int s = order_[k];
+        const Vec2 y = nearest_on_segment(x, segments_[s].a, segments_[s].b);
+        const double l = length(x, y);
+        if (l < best.length || (l == best.length && s < best.segment)) best = {l, y, s};
+      }
+      continue;
+    }
+    const Pending l{b.left, box_distance(boxes_[b.left], x)};
+    const Pending r{b.right, box_distance(boxes_[b.right], x)};
+    // Push the farther child first so that the nearer one is visited next.
+    if (l.bound <= r.bound) {
+      if (r.bound < best.length) stack[top++] = r;
+      stack[top++] = l;
+    } else {
+      if (l.bound < best.length) stack[top++] = l;
+      stack[top++] = r;
+    }
+  }
+  return best;
+}
+
+SegmentDistance SegmentDistanceField::query(Vec2 q) const {
+  const GeodesicMap::Impl& m = map_->impl();
+  // Fast path: every candidate (straight or via a reflex vertex v, D(v) + |q − v| ≥ the
+  // Euclidean distance to the segments) is at least as long as the Euclidean-nearest
+  // segment point, so when that point is visible it is the answer.
+  const Straight nearest = nearest_straight(q);
+  if (nearest.segment < 0) return {kInf, {}, {}, -1};
+  if (m.vis.visible(q, nearest.point)) {
+    return {nearest.length, nearest.point, nearest.point, nearest.segment};
+  }
+  return nearest_accepted(q, true, [&](Vec2 point, int node) {
+    if (node >= 0) return m.tangent(node, q) && m.vis.visible(q, point);
+    return m.vis.visible(q, point);
+  });
+}
+
+}  // namespace dcv
