@@ -25,6 +25,8 @@ subset_exclude+='|Strategies/TurtleBotDiscrete\.'
 subset_exclude+='|Strategies/FourRoomsContinuousEachStrategy\.ThreeRobotsShortHorizon/(centroidal|orientation)'
 subset_exclude+='|Library/FormerSolverFailures\.Explore/four_rooms_'
 subset_exclude+='|Runs/ClosedLoopStress\.(GeneratedObstacleFields/.*|[A-Za-z]+/continuous.*|LibraryMaps/discrete_eps))'
+# The schema check runs ten `discoverage run`s; its subject is the files, not the sanitizers.
+subset_exclude+='|^cli\.JsonSchemas\.'
 
 mode=${CI:+subset}
 mode=${mode:-all}
