@@ -1,10 +1,9 @@
 add_library(dcv_engine
   # Sub-modules, one folder each in src/, include/dcv/engine/ and tests/engine/
   # (docs/architecture.md has the module map).
-  # geometry: map geometry (area, angles), exact sides, wall corners, medial axis,
+  # geometry: map geometry (area, angles), wall corners, medial axis,
   # δ-contraction and passages
   src/geometry/map_geometry.cpp
-  src/geometry/map_side.cpp
   src/geometry/map_corners.cpp
   src/geometry/medial_axis.cpp
   src/geometry/contraction_passages.cpp

@@ -1,6 +1,7 @@
 add_library(dcv_maps
   src/ring.cpp
   src/ring_checks.cpp
+  src/point_location.cpp
   src/free_space.cpp
   src/map_normalise.cpp
   src/map_json.cpp

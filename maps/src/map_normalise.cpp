@@ -13,13 +13,13 @@
 #include "dcv/maps/ring.h"
 #include "free_space.h"
 #include "ring_checks.h"
+#include "dcv/maps/point_location.h"
 
 namespace dcv {
 namespace {
 
 using detail::CheckedRing;
 using detail::ContactKind;
-using detail::Side;
 
 std::string obstacle_path(std::size_t k) { return "obstacles[" + std::to_string(k) + "]"; }
 std::string start_path(std::size_t i) { return "start[" + std::to_string(i) + "]"; }
@@ -74,11 +74,11 @@ void check_start(std::size_t i, Vec2 p, const std::vector<CheckedRing>& rings,
                      at + " lies on the wall of " + obstacle_path(r - 1) + " (edge " + edge +
                          "); a start must be inside Q");
   }
-  if (detail::locate(p, rings[0].vertices) != Side::kInside) {
+  if (locate(p, rings[0].vertices) != Side::kInside) {
     throw InputError(label, start_path(i), at + " lies outside the boundary");
   }
   for (std::size_t r = 1; r < rings.size(); ++r) {
-    if (detail::locate(p, rings[r].vertices) == Side::kInside) {
+    if (locate(p, rings[r].vertices) == Side::kInside) {
       throw InputError(label, start_path(i), at + " lies inside " + obstacle_path(r - 1));
     }
   }
@@ -116,8 +116,8 @@ PolygonMap normalise_once(const PolygonMap& raw, const std::string& label,
   for (std::size_t k = 0; k < m; ++k) {
     const CheckedRing& o = rings[k + 1];
     if (!boundary_contact[k]) {
-      if (detail::locate(o.vertices[0], rings[0].vertices) == Side::kInside) continue;
-      if (detail::locate(rings[0].vertices[0], o.vertices) == Side::kInside) {
+      if (locate(o.vertices[0], rings[0].vertices) == Side::kInside) continue;
+      if (locate(rings[0].vertices[0], o.vertices) == Side::kInside) {
         throw InputError(label, o.path, "encloses the whole boundary; obstacles must lie inside it");
       }
       throw InputError(label, o.path, "lies outside the boundary");
@@ -145,7 +145,7 @@ PolygonMap normalise_once(const PolygonMap& raw, const std::string& label,
   for (std::size_t j = 0; j < m; ++j) {
     for (std::size_t k = 0; k < m; ++k) {
       if (j == k || !box[k].within(box[j]) || find_root(parent, j) == find_root(parent, k)) continue;
-      if (detail::locate(rings[k + 1].vertices[0], rings[j + 1].vertices) == Side::kInside) {
+      if (locate(rings[k + 1].vertices[0], rings[j + 1].vertices) == Side::kInside) {
         parent[find_root(parent, k)] = find_root(parent, j);
         merge_needed = true;
       }

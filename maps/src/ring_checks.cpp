@@ -277,23 +277,6 @@ std::size_t edge_containing(Vec2 p, const Ring& ring) {
   return n;
 }
 
-Side locate(Vec2 p, const Ring& ring) {
-  if (edge_containing(p, ring) < ring.size()) return Side::kOnBoundary;
-  // Crossing parity with the half-open rule (an edge counts if it straddles y = p.y with
-  // one end strictly above); exact because the comparisons are on input doubles and the
-  // side test is an exact orientation predicate.
-  bool inside = false;
-  const std::size_t n = ring.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 a = ring[i], b = ring[(i + 1) % n];
-    if ((a.y > p.y) == (b.y > p.y)) continue;
-    const auto o = exact_orientation(a, b, p);
-    // p is left of an upward edge ⇔ the ray to +x crosses it.
-    if ((b.y > a.y) ? o == CGAL::LEFT_TURN : o == CGAL::RIGHT_TURN) inside = !inside;
-  }
-  return inside ? Side::kInside : Side::kOutside;
-}
-
 void drop_collinear_vertices(std::vector<Ring>& all) {
   std::map<std::pair<double, double>, int> uses;
   for (const Ring& r : all)

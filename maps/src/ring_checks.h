@@ -53,9 +53,6 @@ struct ContactReport {
 /// than at a shared vertex (a pinch), or crosses itself at a pinch.
 ContactReport find_contacts(const std::vector<CheckedRing>& rings, const std::string& label);
 
-/// Exact location of `p` against the region of a (weakly simple) ring, by crossing parity.
-enum class Side { kInside, kOnBoundary, kOutside };
-Side locate(Vec2 p, const Ring& ring);
 /// Index of the first edge (i, i+1) of `ring` that contains `p`, or ring.size() if none.
 std::size_t edge_containing(Vec2 p, const Ring& ring);
 

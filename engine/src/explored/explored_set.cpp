@@ -7,6 +7,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <span>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "explored/explored_set_free_space.h"
 #include "explored/explored_set_lattice.h"
 #include "explored/explored_set_sensed.h"
+#include "dcv/maps/point_location.h"
 
 namespace dcv {
 
@@ -68,30 +70,6 @@ bool clip_to_box(Vec2& a, Vec2& b, double x0, double y0, double x1, double y1) {
   a = na;
   b = nb;
   return !(a == b);
-}
-
-/// Exact crossing-number side of q against a set of rings (Epick predicates are exact on
-/// double input; the rings' vertices are exact lattice points).
-Side side_of_rings(const std::vector<Ring>& rings, Vec2 q) {
-  const Epick::Point_2 p(q.x, q.y);
-  bool inside = false;
-  for (const Ring& ring : rings) {
-    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-      const Vec2 a = ring[j], b = ring[i];
-      if (std::max(a.x, b.x) < q.x) continue;
-      if (std::min(a.y, b.y) > q.y || std::max(a.y, b.y) < q.y) continue;
-      const CGAL::Orientation o =
-          CGAL::orientation(Epick::Point_2(a.x, a.y), Epick::Point_2(b.x, b.y), p);
-      if (o == CGAL::COLLINEAR && q.x >= std::min(a.x, b.x) && q.x <= std::max(a.x, b.x)) {
-        return Side::kOnBoundary;
-      }
-      const bool a_above = a.y > q.y, b_above = b.y > q.y;
-      if (a_above == b_above) continue;
-      const CGAL::Orientation upward = b_above ? o : CGAL::Orientation(-static_cast<int>(o));
-      if (upward == CGAL::LEFT_TURN) inside = !inside;
-    }
-  }
-  return inside ? Side::kInside : Side::kOutside;
 }
 
 /// Q on the lattice: the boundary ring counter-clockwise, obstacle rings clockwise.
@@ -400,7 +378,7 @@ double ExploredSet::frontier_length() const {
 Side ExploredSet::locate(Vec2 q) const {
   const Side in_q = impl_->free_space->side(q);
   if (in_q == Side::kOutside) return Side::kOutside;
-  const Side in_u = side_of_rings(impl_->tile_at(q).u_rings, q);
+  const Side in_u = dcv::locate(q, std::span<const Ring>(impl_->tile_at(q).u_rings));
   if (in_q == Side::kInside) return in_u;
   return in_u == Side::kOutside ? Side::kOutside : Side::kOnBoundary;
 }

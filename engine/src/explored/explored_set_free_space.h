@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "dcv/engine/geometry/side.h"
+#include "dcv/maps/side.h"
 #include "dcv/maps/polygon_map.h"
 
 namespace dcv::explored {

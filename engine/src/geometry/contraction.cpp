@@ -14,7 +14,7 @@
 
 #include "dcv/engine/geometry/contraction.h"
 #include "dcv/maps/kernel.h"
-#include "geometry/map_side.h"
+#include "dcv/maps/point_location.h"
 
 namespace dcv {
 namespace {
@@ -137,7 +137,7 @@ std::vector<ContractedRegion> contract(const PolygonMap& map, double delta, doub
   for (const PolygonWithHoles& pwh : components) {
     if (pwh.is_unbounded()) continue;
     const Vec2 probe = to_vec2(*pwh.outer_boundary().vertices_begin());
-    if (detail::side_of_map(map, probe) != Side::kInside) continue;
+    if (locate(probe, map) != Side::kInside) continue;
     ContractedRegion region;
     region.outer = to_ring(pwh.outer_boundary());
     Kernel::FT area = pwh.outer_boundary().area();

@@ -16,7 +16,7 @@
 #include <CGAL/Segment_Delaunay_graph_2.h>
 #include <CGAL/Segment_Delaunay_graph_filtered_traits_2.h>
 
-#include "geometry/map_side.h"
+#include "dcv/maps/point_location.h"
 
 namespace dcv::detail {
 namespace {
@@ -108,7 +108,7 @@ std::optional<Node> inner_node(const Sdg& sdg, const Sdg::Face_handle& f,
       if (!clearance) clearance = distance_to_line(vec(a), vec(b), vec(v));
     }
   }
-  if (!inside) inside = side_of_map(map, vec(v)) == Side::kInside;
+  if (!inside) inside = locate(vec(v), map) == Side::kInside;
   if (!*inside || !(*clearance > 0.0)) return std::nullopt;
   return Node{vec(v), *clearance};
 }

@@ -5,19 +5,9 @@
 #include <limits>
 
 #include "dcv/maps/exact_orientation.h"
+#include "dcv/maps/point_location.h"
 
 namespace dcv::detail {
-namespace {
-
-/// Exact: q on the closed segment [a, b].
-bool on_segment(Vec2 q, Vec2 a, Vec2 b) {
-  if (q.x < std::min(a.x, b.x) || q.x > std::max(a.x, b.x)) return false;
-  if (q.y < std::min(a.y, b.y) || q.y > std::max(a.y, b.y)) return false;
-  return exact_orientation(a, b, q) == CGAL::COLLINEAR;
-}
-
-}  // namespace
-
 MapSegments::MapSegments(const PolygonMap& map) {
   auto add_ring = [&](const Ring& ring) {
     const std::size_t first = vertices_.size();
@@ -30,6 +20,8 @@ MapSegments::MapSegments(const PolygonMap& map) {
   };
   add_ring(map.boundary);
   for (const Ring& o : map.obstacles) add_ring(o);
+  rings_.push_back(map.boundary);
+  rings_.insert(rings_.end(), map.obstacles.begin(), map.obstacles.end());
 
   Vec2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   Vec2 hi{-lo.x, -lo.y};
@@ -86,21 +78,6 @@ void MapSegments::query_box(Vec2 lo, Vec2 hi, std::vector<std::size_t>& out) con
   out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()), out.end());
 }
 
-Side MapSegments::locate(Vec2 q) const {
-  // Crossing number of the ray q + t·(1, 0), t > 0. An edge counts when it straddles the
-  // line y = q.y under the half-open rule (one endpoint strictly above, the other not) and
-  // q lies strictly left of it. Every decision is an exact comparison or an exact
-  // orientation predicate on the input doubles.
-  bool inside = false;
-  for (const BoundarySegment& s : segments_) {
-    if (on_segment(q, s.a, s.b)) return Side::kOnBoundary;
-    const bool a_above = s.a.y > q.y, b_above = s.b.y > q.y;
-    if (a_above == b_above) continue;
-    // Edge oriented upwards (lower → upper): q strictly left ⇔ crossing right of q.
-    const Vec2 lower = a_above ? s.b : s.a, upper = a_above ? s.a : s.b;
-    if (exact_orientation(lower, upper, q) == CGAL::LEFT_TURN) inside = !inside;
-  }
-  return inside ? Side::kInside : Side::kOutside;
-}
+Side MapSegments::locate(Vec2 q) const { return dcv::locate(q, rings_); }
 
 }  // namespace dcv::detail

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "dcv/engine/geometry/side.h"
+#include "dcv/maps/side.h"
 #include "dcv/maps/polygon_map.h"
 #include "dcv/maps/vec2.h"
 
@@ -34,8 +34,7 @@ class MapSegments {
   /// bounding box meets [lo, hi]; a superset of the segments meeting the box.
   void query_box(Vec2 lo, Vec2 hi, std::vector<std::size_t>& out) const;
 
-  /// Exact classification of q against Q: crossing-number test with exact orientation
-  /// predicates on the double coordinates (half-open rule for vertices on the ray).
+  /// Exact classification of q against Q (dcv::locate, point_location.h).
   Side locate(Vec2 q) const;
 
  private:
@@ -47,6 +46,7 @@ class MapSegments {
   long clamp_y(double y) const;
 
   std::vector<BoundarySegment> segments_;
+  std::vector<Ring> rings_;  ///< boundary, then obstacles: for locate
   std::vector<Vec2> vertices_;
   Vec2 origin_{};
   double cell_ = 1.0;

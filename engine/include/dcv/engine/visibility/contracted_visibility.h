@@ -22,7 +22,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "dcv/engine/geometry/side.h"
+#include "dcv/maps/side.h"
 #include "dcv/engine/domains/star_domain.h"
 #include "dcv/maps/polygon_map.h"
 #include "dcv/maps/vec2.h"

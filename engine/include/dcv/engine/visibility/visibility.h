@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "dcv/engine/geometry/side.h"
+#include "dcv/maps/side.h"
 #include "dcv/maps/polygon_map.h"
 #include "dcv/maps/vec2.h"
 

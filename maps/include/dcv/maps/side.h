@@ -5,7 +5,8 @@
 
 namespace dcv {
 
-/// Where a point lies relative to a closed set (Q, a visibility polygon, ...).
+/// Where a point lies relative to a closed set (a ring, Q, a visibility polygon, S, ...).
+/// The one classification type of every module.
 enum class Side { kInside, kOnBoundary, kOutside };
 
 }  // namespace dcv
