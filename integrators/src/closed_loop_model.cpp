@@ -57,13 +57,13 @@ ControlSettings control_settings(const RunConfig& c) {
 }
 
 Vec2 reference_velocity(const Command& command, Vec2 p, const ControlSettings& control,
-                        const PolygonMap& map, const WallClearance* wall) {
+                        const ContractedVisibility& walls, const WallClearance* wall) {
   const bool state_carrying = control.dynamics == DynamicsKind::kUnicycle ||
                               control.dynamics == DynamicsKind::kDoubleIntegrator;
   const Vec2 v = state_carrying ? normalised_velocity(command, control.speed)
                                 : control_velocity(command, control);
   if (control.wall_slide_distance > 0.0 && command.mode == RobotMode::kExplore) {
-    return wall_sliding_velocity(v, wall ? *wall : wall_clearance(map, p, control.epsilon),
+    return wall_sliding_velocity(v, wall ? *wall : wall_clearance(walls, p, control.epsilon),
                                  control.wall_slide_distance);
   }
   return v;
@@ -202,7 +202,7 @@ void ClosedLoopModel::derivative(std::span<const double> x, const std::vector<Co
   }
   for (std::size_t i = 0; i < cmds.size(); ++i) {
     const Vec2 v = reference_velocity(cmds[i], {x[2 * i], x[2 * i + 1]}, control_,
-                                      snapshot_->indices().map());
+                                      snapshot_->indices().contracted());
     dxdt[2 * i] = v.x;
     dxdt[2 * i + 1] = v.y;
   }
@@ -210,13 +210,13 @@ void ClosedLoopModel::derivative(std::span<const double> x, const std::vector<Co
 
 void ClosedLoopModel::state_rhs(std::span<const double> x, const std::vector<Command>& cmds,
                                 std::span<double> dxdt) const {
-  const PolygonMap& map = snapshot_->indices().map();
+  const ContractedVisibility& walls = snapshot_->indices().contracted();
   const std::size_t stride = state_stride(control_.dynamics);
   for (std::size_t i = 0; i < cmds.size(); ++i) {
     const std::size_t k = stride * i;
     const Vec2 p{x[k], x[k + 1]};
-    const WallClearance wall = wall_clearance(map, p, control_.epsilon);
-    const Vec2 w = reference_velocity(cmds[i], p, control_, map, &wall);
+    const WallClearance wall = wall_clearance(walls, p, control_.epsilon);
+    const Vec2 w = reference_velocity(cmds[i], p, control_, walls, &wall);
     if (control_.dynamics == DynamicsKind::kUnicycle) {
       // (4.38): ṗ = v(cos δ, sin δ), δ̇ = ω.
       const double delta = x[k + 2];

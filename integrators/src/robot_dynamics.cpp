@@ -19,21 +19,9 @@ Vec2 saturate(Vec2 u, double limit) {
 
 }  // namespace
 
-WallClearance wall_clearance(const PolygonMap& map, Vec2 p, double epsilon) {
-  double best = std::numeric_limits<double>::infinity();
-  Vec2 nearest = p;
-  const auto scan = [&](const Ring& ring) {
-    for (std::size_t k = 0; k < ring.size(); ++k) {
-      const Vec2 q = nearest_on_segment(p, ring[k], ring[(k + 1) % ring.size()]);
-      const double d = distance(p, q);
-      if (d < best) {
-        best = d;
-        nearest = q;
-      }
-    }
-  };
-  scan(map.boundary);
-  for (const Ring& obstacle : map.obstacles) scan(obstacle);
+WallClearance wall_clearance(const ContractedVisibility& walls, Vec2 p, double epsilon) {
+  const Vec2 nearest = walls.nearest_boundary_point(p);
+  const double best = distance(p, nearest);
   WallClearance w;
   w.clearance = best - epsilon;
   if (best > 0.0 && std::isfinite(best)) w.normal = (1.0 / best) * (p - nearest);

@@ -63,12 +63,12 @@ std::vector<std::vector<double>> integrate(
 }
 
 TEST(RobotDynamics, WallClearanceInConvexRoom) {
-  const PolygonMap map = library_map("convex_15x10");  // [0, 15] × [0, 10]
-  const WallClearance w = wall_clearance(map, Vec2{2.0, 0.5}, 0.1);
+  const ContractedVisibility walls(library_map("convex_15x10"));  // [0, 15] × [0, 10]
+  const WallClearance w = wall_clearance(walls, Vec2{2.0, 0.5}, 0.1);
   EXPECT_NEAR(w.clearance, 0.4, 1e-12);
   EXPECT_NEAR(w.normal.x, 0.0, 1e-12);
   EXPECT_NEAR(w.normal.y, 1.0, 1e-12);
-  EXPECT_NEAR(wall_clearance(map, Vec2{14.0, 5.0}, 0.0).clearance, 1.0, 1e-12);
+  EXPECT_NEAR(wall_clearance(walls, Vec2{14.0, 5.0}, 0.0).clearance, 1.0, 1e-12);
 }
 
 // Constant δ_des = 0 and e(0) = 0.5 rad with k_ω = 2, ω_max = 2: |k_ω e| ≤ ω_max throughout,
@@ -166,7 +166,7 @@ TEST(RobotDynamics, MinDistAndOrientationSlideAlongWallsInContinuousTimeOnly) {
   EXPECT_EQ(slide_distance(StrategyKind::kCentroidal, TimeMode::kContinuous), 0.0);
   EXPECT_EQ(slide_distance(StrategyKind::kMinDist, TimeMode::kDiscrete), 0.0);
 
-  const PolygonMap room = library_map("convex_15x10");
+  const ContractedVisibility room(library_map("convex_15x10"));
   c.strategy = StrategyKind::kMinDist;
   c.time = TimeMode::kContinuous;
   const ControlSettings control = control_settings(c);
@@ -223,11 +223,11 @@ TEST(RobotDynamics, DoubleIntegratorFromRestAcceleratesToTheReferenceSpeed) {
 // braking term keeps the approach speed a ≤ max(2k_d, a(0)/c(0))·c (here 2k_d·c = 4c), so the
 // clearance c decays at most exponentially and stays positive.
 TEST(RobotDynamics, DoubleIntegratorBrakesBeforeTheWall) {
-  const PolygonMap map = library_map("convex_15x10");
+  const ContractedVisibility walls(library_map("convex_15x10"));
   const double epsilon = 0.1;
   const DoubleIntegratorGains gains{2.0, 0.5};
   const LambdaSystem robot(4, [&](std::span<const double> x, std::span<double> d) {
-    const WallClearance wall = wall_clearance(map, Vec2{x[0], x[1]}, epsilon);
+    const WallClearance wall = wall_clearance(walls, Vec2{x[0], x[1]}, epsilon);
     const Vec2 a =
         double_integrator_acceleration(Vec2{0.0, -0.2}, Vec2{x[2], x[3]}, wall, gains);
     d[0] = x[2];

@@ -103,10 +103,23 @@ ContractedVisibility& ContractedVisibility::operator=(ContractedVisibility&&) no
 
 Side ContractedVisibility::locate(Vec2 p) const { return impl_->segments.locate(p); }
 
-double ContractedVisibility::boundary_distance(Vec2 p) const {
+Vec2 ContractedVisibility::nearest_boundary_point(Vec2 p) const {
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& s : impl_->segments.segments()) best = std::min(best, point_segment_distance(p, s.a, s.b));
-  return best;
+  Vec2 nearest = p;
+  for (const auto& s : impl_->segments.segments()) {
+    const Vec2 q = nearest_on_segment(p, s.a, s.b);
+    const double d = distance(p, q);
+    if (d < best) {
+      best = d;
+      nearest = q;
+    }
+  }
+  return nearest;
+}
+
+double ContractedVisibility::boundary_distance(Vec2 p) const {
+  if (impl_->segments.segments().empty()) return std::numeric_limits<double>::infinity();
+  return distance(p, nearest_boundary_point(p));
 }
 
 StarDomain ContractedVisibility::domain(Vec2 p, double rbar, double epsilon) const {

@@ -52,10 +52,10 @@ ControlSettings control_settings(const RunConfig& config);
 
 /// The reference velocity of robot i at p: control_velocity for the normalised and
 /// single-integrator laws, normalised_velocity for the state-carrying dynamics, sliding along
-/// the nearest wall of `map` (ControlSettings::wall_slide_distance) in explore mode. `wall`:
-/// wall_clearance(map, p, ε) if the caller has it already (one edge scan instead of two).
+/// the nearest wall (ControlSettings::wall_slide_distance) in explore mode. `wall`:
+/// wall_clearance(walls, p, ε) if the caller has it already (one edge scan instead of two).
 Vec2 reference_velocity(const Command& command, Vec2 p, const ControlSettings& control,
-                        const PolygonMap& map, const WallClearance* wall = nullptr);
+                        const ContractedVisibility& walls, const WallClearance* wall = nullptr);
 
 /// ṗ_i for one command: normalised_velocity (kNormalised: constant speed v toward the
 /// target, fallback law of section 5.2.2) or single_integrator_velocity (kSingleIntegrator).

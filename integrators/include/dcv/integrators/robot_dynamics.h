@@ -6,6 +6,7 @@
 /// slower only to reach the centroid in fallback, 5.2.2). Pure functions of one robot's state;
 /// the closed-loop model (exploration.h) assembles them. See docs/time-integration.md.
 
+#include "dcv/engine/visibility/contracted_visibility.h"
 #include "dcv/maps/polygon_map.h"
 #include "dcv/maps/vec2.h"
 
@@ -19,7 +20,7 @@ struct WallClearance {
   double clearance = 0.0;
   Vec2 normal{};
 };
-WallClearance wall_clearance(const PolygonMap& map, Vec2 p, double epsilon);
+WallClearance wall_clearance(const ContractedVisibility& walls, Vec2 p, double epsilon);
 
 /// A velocity w that slides along the nearest wall instead of entering the band of width
 /// `distance` inside ∂Q_ε: with the approach speed a = −w·n toward that wall and the clearance
