@@ -15,13 +15,12 @@
 #include "dcv/maps/angles.h"
 #include "dcv/maps/input_error.h"
 #include "dcv/maps/map_io.h"
+#include "support/library_maps.h"
 
 namespace dcv {
 namespace {
 
-PolygonMap library_map(const std::string& name) {
-  return load_map(std::string(DCV_SOURCE_DIR) + "/maps/library/" + name + ".json");
-}
+using test::library_map;
 
 const WallClearance kFarFromWalls{100.0, Vec2{0.0, 1.0}};
 

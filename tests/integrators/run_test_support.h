@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Helpers shared by the whole-run tests: library maps, the coarse test configuration and the
+/// Helpers shared by the whole-run tests: library maps (support/library_maps.h), the coarse test configuration and the
 /// invariants every trace must satisfy.
 
 #include <gtest/gtest.h>
@@ -9,12 +9,9 @@
 
 #include "dcv/integrators/exploration.h"
 #include "dcv/maps/map_io.h"
+#include "support/library_maps.h"
 
 namespace dcv::test {
-
-inline PolygonMap library_map(const std::string& name) {
-  return load_map(std::string(DCV_SOURCE_DIR) + "/maps/library/" + name + ".json");
-}
 
 /// Coarse sensing arcs (chords of sagitta 5 cm instead of 1 mm) keep the frontier short in
 /// segments: the frontier density's distance queries dominate the run time.

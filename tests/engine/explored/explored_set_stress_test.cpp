@@ -14,6 +14,7 @@
 #include "dcv/engine/visibility/visibility.h"
 #include "dcv/maps/generated_maps.h"
 #include "dcv/maps/map_io.h"
+#include "support/library_maps.h"
 
 namespace dcv {
 namespace {
@@ -75,7 +76,7 @@ void stress(const PolygonMap& map, std::uint64_t seed) {
 TEST(ExploredSetStress, LibraryMaps) {
   for (const char* name : {"convex_15x10", "four_rooms_15x10", "passage_1.2", "one_obstacle_10x6",
                            "narrow_passage_0.6"}) {
-    stress(load_map(std::string(DCV_SOURCE_DIR) + "/maps/library/" + name + ".json"), 7);
+    stress(test::library_map(name), 7);
   }
 }
 

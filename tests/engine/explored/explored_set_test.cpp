@@ -16,6 +16,7 @@
 #include "dcv/engine/visibility/visibility.h"
 #include "dcv/maps/map_io.h"
 #include "dcv/maps/ring.h"
+#include "support/library_maps.h"
 
 namespace dcv {
 namespace {
@@ -439,8 +440,7 @@ TEST(SplitFrontier, RejectsBadArguments) {
 // valid but wrong U ∩ Q for a tile and the explored area dropped by 5.5 m² (update 146).
 // The explored area must never decrease, whatever the library does.
 TEST(ExploredSetRegression, FourRoomsCentroidalPathNeverLosesArea) {
-  const dcv::PolygonMap map =
-      dcv::load_map(std::string(DCV_SOURCE_DIR) + "/maps/library/four_rooms_15x10.json");
+  const dcv::PolygonMap map = dcv::test::library_map("four_rooms_15x10");
   const dcv::VisibilityIndex visibility(map);
   dcv::ExploredSet explored(map);
   std::ifstream path(std::string(DCV_SOURCE_DIR) +
