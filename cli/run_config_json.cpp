@@ -228,6 +228,8 @@ void apply_config_json(const nlohmann::json& j, RunConfig& c, const std::string&
     ObjectReader s(*v, where, "separatrix");
     s.number("gradient_threshold", c.separatrix.gradient_threshold, kRate);
     s.number("perturbation", c.separatrix.perturbation, kLength);
+    s.choice("stall_escape", c.separatrix.stall_escape, stall_escape_from_string,
+             "nearest-frontier, none");
     s.reject_unknown();
   }
   r.string("out", c.out);
@@ -283,7 +285,8 @@ nlohmann::ordered_json config_to_json(const RunConfig& c) {
                      {"absolute_tolerance", c.quadrature.absolute_tolerance},
                      {"max_evaluations", c.quadrature.max_evaluations}};
   j["separatrix"] = {{"gradient_threshold", c.separatrix.gradient_threshold},
-                     {"perturbation", c.separatrix.perturbation}};
+                     {"perturbation", c.separatrix.perturbation},
+                     {"stall_escape", to_string(c.separatrix.stall_escape)}};
   j["unicycle"] = {{"turn_rate_gain", c.unicycle.turn_rate_gain},
                    {"max_turn_rate", c.unicycle.max_turn_rate}};
   j["double_integrator"] = {{"velocity_gain", c.double_integrator.velocity_gain},

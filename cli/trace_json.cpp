@@ -87,7 +87,8 @@ nlohmann::ordered_json trace_to_json(const RunConfig& config, const PolygonMap& 
                  {"fallback_switches", s.fallback_switches},
                  {"euler_steps", s.euler_steps},
                  {"euler_evaluations", s.euler_evaluations},
-                 {"cvode_failures", s.cvode_failures}};
+                 {"cvode_failures", s.cvode_failures},
+                 {"stall_escapes", s.stall_escapes}};
   j["status"] = to_string(trace.status);
   j["status_message"] = trace.status_message;
   j["final_time"] = trace.final_time;

@@ -144,12 +144,13 @@ std::vector<double> pack_positions(const std::vector<Vec2>& positions) {
 
 ClosedLoopModel::ClosedLoopModel(const WorldSnapshot& snapshot, const Strategy& strategy,
                                  ControlSettings control, std::vector<double> headings,
-                                 double gradient_threshold)
+                                 double gradient_threshold, EscapeCommands escape)
     : snapshot_(&snapshot),
       strategy_(&strategy),
       control_(control),
       headings_(std::move(headings)),
-      threshold_(gradient_threshold) {
+      threshold_(gradient_threshold),
+      escape_(std::move(escape)) {
   if (headings_.size() != snapshot.robot_count()) {
     throw std::invalid_argument("ClosedLoopModel: one heading per robot expected");
   }
@@ -166,7 +167,10 @@ std::vector<Command> ClosedLoopModel::commands(std::span<const double> x) const 
                            : headings_);
   std::vector<Command> out;
   out.reserve(view.robot_count());
-  for (std::size_t i = 0; i < view.robot_count(); ++i) out.push_back(strategy_->command(view, i));
+  for (std::size_t i = 0; i < view.robot_count(); ++i) {
+    out.push_back(escape_.escaping(i) ? escape_.strategy->command(view, i)
+                                      : strategy_->command(view, i));
+  }
   return out;
 }
 
@@ -201,7 +205,7 @@ void ClosedLoopModel::derivative(std::span<const double> x, const std::vector<Co
     return;
   }
   for (std::size_t i = 0; i < cmds.size(); ++i) {
-    const Vec2 v = reference_velocity(cmds[i], {x[2 * i], x[2 * i + 1]}, control_,
+    const Vec2 v = reference_velocity(cmds[i], {x[2 * i], x[2 * i + 1]}, control_of(i),
                                       snapshot_->indices().contracted());
     dxdt[2 * i] = v.x;
     dxdt[2 * i + 1] = v.y;
@@ -216,7 +220,7 @@ void ClosedLoopModel::state_rhs(std::span<const double> x, const std::vector<Com
     const std::size_t k = stride * i;
     const Vec2 p{x[k], x[k + 1]};
     const WallClearance wall = wall_clearance(walls, p, control_.epsilon);
-    const Vec2 w = reference_velocity(cmds[i], p, control_, walls, &wall);
+    const Vec2 w = reference_velocity(cmds[i], p, control_of(i), walls, &wall);
     if (control_.dynamics == DynamicsKind::kUnicycle) {
       // (4.38): ṗ = v(cos δ, sin δ), δ̇ = ω.
       const double delta = x[k + 2];

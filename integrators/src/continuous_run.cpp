@@ -163,7 +163,8 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     const ControlSettings control = loop.control();
     const auto model_of_snapshot = [&] {
       return std::make_unique<ClosedLoopModel>(loop.snapshot(), loop.strategy(), control,
-                                               loop.headings(), separatrix_threshold(config));
+                                               loop.headings(), separatrix_threshold(config),
+                                               loop.escape_commands());
     };
     auto model = model_of_snapshot();
     SegmentedSystem system(model->dimension());
@@ -204,6 +205,10 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       if (loop.stalled(t)) {
         if (const auto kicked = loop.stall_kick(t); !kicked.empty()) {
           end_segment(t, std::vector<int>(kicked.begin(), kicked.end()), min_step, "stall_perturbation");
+          continue;
+        }
+        if (loop.begin_escape(t)) {
+          end_segment(t, {}, min_step);  // the model of the escape's commands
           continue;
         }
         return finish(RunStatus::kStalled,

@@ -35,6 +35,7 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
           loop.rebuild(t, p);
           continue;
         }
+        if (loop.begin_escape(t)) continue;
         if (loop.trace().samples.back().t < t) loop.sample(t, p);
         return loop.finish(t, RunStatus::kStalled,
                            "no progress with frontier left (docs/time-integration.md)", p);
@@ -47,7 +48,7 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
       std::vector<Vec2> next = p;
       double longest = 0.0;
       for (std::size_t i = 0; i < p.size(); ++i) {
-        const Command c = loop.strategy().command(view, i);
+        const Command c = loop.command(view, i);
         // A robot with frontier left whose gradient vanished sits on a separatrix
         // (Cor. 4.2/4.4): the seeded perturbation replaces its step.
         if (!loop.snapshot().share(i).empty() &&

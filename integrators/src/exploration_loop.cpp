@@ -28,7 +28,51 @@ ExplorationLoop::ExplorationLoop(const RunConfig& config, const MapIndices& indi
       strategy_(make_strategy(strategy_type(config.strategy), strategy_parameters(config))),
       control_(control_settings(config)),
       explored_(indices.map()),
-      rng_(config.seed) {}
+      rng_(config.seed) {
+  if (config.separatrix.stall_escape == StallEscape::kNearestFrontier &&
+      !is_coverage(config.strategy) && config.strategy != StrategyKind::kMinDist) {
+    escape_strategy_ = make_strategy(StrategyType::kMinDist, strategy_parameters(config));
+    escape_control_ = control_;
+    // MinDist in continuous time slides along walls (control_settings): so does its escape.
+    if (config.time == TimeMode::kContinuous) {
+      escape_control_.wall_slide_distance = config.integration_range;
+    }
+  }
+}
+
+Command ExplorationLoop::command(const WorldView& view, std::size_t i) const {
+  const bool escaping = i < escaping_.size() && escaping_[i];
+  return escaping ? escape_strategy_->command(view, i) : strategy_->command(view, i);
+}
+
+EscapeCommands ExplorationLoop::escape_commands() const {
+  if (escaping_.empty()) return {};
+  return EscapeCommands{escape_strategy_.get(), escaping_, escape_control_};
+}
+
+bool ExplorationLoop::begin_escape(double t) {
+  if (!escape_strategy_ || !escaping_.empty()) return false;
+  std::vector<bool> robots(snapshot_->robot_count(), false);
+  bool any = false;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    robots[i] = !snapshot_->share(i).empty();
+    any = any || robots[i];
+  }
+  if (!any) return false;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i]) {
+      trace_.events.push_back({t, "stall_escape", static_cast<int>(i),
+                               "follows the nearest frontier point (MinDist) until new area "
+                               "is sensed"});
+    }
+  }
+  escaping_ = std::move(robots);
+  escape_area_ = explored_.explored_area();
+  ++trace_.solver.stall_escapes;
+  check_t_ = t;
+  check_perturbations_ = 0;
+  return true;
+}
 
 void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
   // A robot that has moved less than mapping_spacing/100 since it last sensed is not sensed
@@ -91,6 +135,20 @@ void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
   // its sensed disks shift), which are no progress.
   const double area = explored_.explored_area();
   const double progress_area = 2.0 * config_.sensing_range * config_.solver.mapping_spacing;
+  if (!escaping_.empty()) {
+    // A stall escape ends with the first progress in area; a robot whose share emptied
+    // leaves it (the strategy's fallback law takes over).
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      escaping_[i] = escaping_[i] && !share_empty_[i];
+      any = any || escaping_[i];
+    }
+    if (!any || area >= escape_area_ + progress_area) {
+      escaping_.clear();
+      trace_.events.push_back({t, "stall_escape_end", -1,
+                               any ? "new area sensed" : "no robot with frontier left"});
+    }
+  }
   bool progress = check_positions_.empty() || area >= check_area_ + progress_area;
   for (std::size_t i = 0; i < n && !progress; ++i) {
     progress = distance(positions[i], check_positions_[i]) > stall_radius();
@@ -143,7 +201,7 @@ void ExplorationLoop::sample(double t, const std::vector<Vec2>& positions,
   s.explored_fraction = fraction_;
   int unemployed = 0;
   for (std::size_t i = 0; i < positions.size(); ++i) {
-    const Command c = strategy_->command(view, i);
+    const Command c = command(view, i);
     RobotSample r;
     r.position = positions[i];
     r.heading = physical ? unicycle_headings[i] : c.heading;

@@ -21,6 +21,10 @@ class ExplorationLoop {
   const RunConfig& config() const { return config_; }
   const MapIndices& indices() const { return indices_; }
   const Strategy& strategy() const { return *strategy_; }
+  /// Robot i's command: the run's strategy, or MinDist while robot i escapes a stall.
+  Command command(const WorldView& view, std::size_t i) const;
+  /// The robots escaping a stall, for the closed-loop model of the current snapshot.
+  EscapeCommands escape_commands() const;
   const ControlSettings& control() const { return control_; }
   const WorldSnapshot& snapshot() const { return *snapshot_; }
   Trace& trace() { return trace_; }
@@ -65,6 +69,13 @@ class ExplorationLoop {
   /// robots off the boundary), and the stall window restarted. At most kStallKicks times
   /// without progress in between; then empty, and the run is stalled.
   std::vector<std::size_t> stall_kick(double t);
+  /// Stall escape (config.separatrix.stall_escape, docs/time-integration.md): when the stall
+  /// criterion still holds after the rounds of stall_kick(), every robot with frontier left
+  /// follows MinDist (section 5.2.1) instead of the run's strategy until the explored area
+  /// has grown by what counts as progress (rebuild()); then all return to the strategy.
+  /// False (the run is stalled) when escapes are off, the strategy is MinDist itself, an
+  /// escape is under way already, or no robot has frontier left.
+  bool begin_escape(double t);
   /// `to` is in Q_ε and the segment [from, to] does not leave Q.
   bool admissible(Vec2 from, Vec2 to) const;
 
@@ -81,6 +92,10 @@ class ExplorationLoop {
   MappingUpdateObserver observer_;
   std::unique_ptr<Strategy> strategy_;
   ControlSettings control_;
+  std::unique_ptr<Strategy> escape_strategy_;  ///< MinDist, when stall escapes are on
+  ControlSettings escape_control_;
+  std::vector<bool> escaping_;                 ///< per robot; empty: no escape under way
+  double escape_area_ = 0.0;                   ///< explored area (m²) when the escape began
   ExploredSet explored_;
   std::optional<WorldSnapshot> snapshot_;
   std::vector<double> headings_;

@@ -39,6 +39,10 @@ constexpr NameTable<HeadingSearch, 2> kHeadingSearches{{
     {HeadingSearch::kLocal, "local"},
     {HeadingSearch::kGlobal, "global"},
 }};
+constexpr NameTable<StallEscape, 2> kStallEscapes{{
+    {StallEscape::kNone, "none"},
+    {StallEscape::kNearestFrontier, "nearest-frontier"},
+}};
 
 template <class E, std::size_t K>
 const char* name_of(const NameTable<E, K>& table, E value) {
@@ -72,6 +76,7 @@ const char* to_string(DynamicsKind v) { return name_of(kDynamics, v); }
 const char* to_string(TimeMode v) { return name_of(kTimeModes, v); }
 const char* to_string(DensityKind v) { return name_of(kDensities, v); }
 const char* to_string(HeadingSearch v) { return name_of(kHeadingSearches, v); }
+const char* to_string(StallEscape v) { return name_of(kStallEscapes, v); }
 std::optional<StrategyKind> strategy_from_string(const std::string& s) {
   return value_of(kStrategies, s);
 }
@@ -86,6 +91,9 @@ std::optional<DensityKind> density_from_string(const std::string& s) {
 }
 std::optional<HeadingSearch> heading_search_from_string(const std::string& s) {
   return value_of(kHeadingSearches, s);
+}
+std::optional<StallEscape> stall_escape_from_string(const std::string& s) {
+  return value_of(kStallEscapes, s);
 }
 
 void validate(const RunConfig& c, const std::string& where) {

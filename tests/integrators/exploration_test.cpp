@@ -92,13 +92,47 @@ TEST(Exploration, NarrowPassageStallsAboveRbarMaxAndCompletesBelow) {
   c.target_fraction = 0.999;
   c.sample_spacing = 20;
   c.integration_range = 0.5;
+  c.separatrix.stall_escape = StallEscape::kNone;  // the thesis's loop: the deadlock stays
   const ExplorationResult above = run_discrete(c, indices, indices.map().start);
   EXPECT_EQ(above.trace.status, RunStatus::kStalled) << above.trace.status_message;
   EXPECT_LT(above.explored.explored_fraction(), 0.999);
+  EXPECT_EQ(above.trace.solver.stall_escapes, 0);
   c.integration_range = 0.25;
   const ExplorationResult below = run_discrete(c, indices, indices.map().start);
   EXPECT_EQ(below.trace.status, RunStatus::kExplored) << below.trace.status_message;
   expect_invariants(below.trace, indices, 0.0);
+}
+
+// The same deadlock with the stall escape (the default, docs/time-integration.md): after the
+// rounds of stall perturbations the robot follows MinDist to the frontier behind the passage,
+// senses new area, returns to centroidal DisCoverage, and the map is explored. The trace says
+// when the law was left and when it was resumed.
+TEST(Exploration, StallEscapeTakesTheNarrowPassageDeadlockThrough) {
+  const MapIndices indices(library_map("narrow_passage_0.6"));
+  RunConfig c = base_config("narrow_passage_0.6");
+  c.time = TimeMode::kDiscrete;
+  c.t_max = 600;
+  c.target_fraction = 0.999;
+  c.sample_spacing = 20;
+  c.integration_range = 0.5;
+  ASSERT_EQ(c.separatrix.stall_escape, StallEscape::kNearestFrontier);
+  const ExplorationResult r = run_discrete(c, indices, indices.map().start);
+  EXPECT_EQ(r.trace.status, RunStatus::kExplored) << r.trace.status_message;
+  EXPECT_GE(r.trace.solver.stall_escapes, 1);
+  const auto kind_count = [&](const std::string& kind) {
+    return std::count_if(r.trace.events.begin(), r.trace.events.end(),
+                         [&](const TraceEvent& e) { return e.kind == kind; });
+  };
+  EXPECT_EQ(kind_count("stall_escape"), r.trace.solver.stall_escapes);  // one robot
+  EXPECT_EQ(kind_count("stall_escape_end"), r.trace.solver.stall_escapes);
+  // Perturbation rounds come first (§5.3): the escape is the last resort.
+  const auto first = [&](const std::string& kind) {
+    return std::find_if(r.trace.events.begin(), r.trace.events.end(),
+                        [&](const TraceEvent& e) { return e.kind == kind; });
+  };
+  ASSERT_NE(first("stall_perturbation"), r.trace.events.end());
+  EXPECT_LT(first("stall_perturbation"), first("stall_escape"));
+  expect_invariants(r.trace, indices, 0.0);
 }
 
 TEST(Exploration, RandomStartsAreSeededAndInQEpsilon) {

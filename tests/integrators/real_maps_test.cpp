@@ -153,7 +153,9 @@ TEST(RealMaps, DepotWindowExploresWithEpsilonOnceImportedWithMinWidth) {
   c.epsilon = 0.1;
   {
     const MapIndices as_imported(depot_crop(0.0));
-    const ExplorationResult r = run(c, as_imported);
+    RunConfig without_escape = c;
+    without_escape.separatrix.stall_escape = StallEscape::kNone;
+    const ExplorationResult r = run(without_escape, as_imported);
     EXPECT_EQ(r.trace.status, RunStatus::kStalled) << r.trace.status_message;
     EXPECT_LT(r.explored.explored_fraction(), 0.9);
   }

@@ -45,6 +45,7 @@ TEST(Scenario, PassageTwoRobotsStallsAboveNRobotBoundAndCompletesBelow) {
   c.sample_spacing = 2;
 
   c.integration_range = 0.55;
+  c.separatrix.stall_escape = StallEscape::kNone;  // the thesis's loop: the deadlock stays
   const ExplorationResult above = run_continuous(c, indices, indices.map().start);
   EXPECT_EQ(above.trace.status, RunStatus::kStalled) << above.trace.status_message;
   EXPECT_LT(above.explored.explored_fraction(), 0.999);

@@ -77,6 +77,17 @@ void set_state_positions(DynamicsKind dynamics, const std::vector<Vec2>& positio
 /// The unicycle's δ_i wrapped into (−π, π]; empty for the other dynamics.
 std::vector<double> state_headings(DynamicsKind dynamics, std::span<const double> x);
 
+/// Robots that follow the stall escape's law instead of the run's strategy
+/// (docs/time-integration.md, "Stall escape"): their commands come from `strategy`
+/// (MinDist, section 5.2.1) and their velocities from `control` (which slides along walls in
+/// continuous time). Empty `robots`: no escape.
+struct EscapeCommands {
+  const Strategy* strategy = nullptr;
+  std::vector<bool> robots;
+  ControlSettings control;
+  bool escaping(std::size_t i) const { return strategy && i < robots.size() && robots[i]; }
+};
+
 /// The closed-loop model for one frozen snapshot: state x = (p_1x, p_1y, …, p_Nx, p_Ny),
 /// ẋ_i = control_velocity(strategy.command(WorldView(snapshot, p), i)) for normalised and
 /// single integrator; for the unicycle x_i = (p_ix, p_iy, δ_i) with (4.38) and
@@ -92,7 +103,7 @@ class ClosedLoopModel final : public OdeSystem {
  public:
   ClosedLoopModel(const WorldSnapshot& snapshot, const Strategy& strategy,
                   ControlSettings control, std::vector<double> headings,
-                  double gradient_threshold);
+                  double gradient_threshold, EscapeCommands escape = {});
   int dimension() const override;
   /// Every robot of the state x is in Q_ε (the loop's state space); rhs throws
   /// RecoverableRhsError for any other x, and only for it.
@@ -114,11 +125,16 @@ class ClosedLoopModel final : public OdeSystem {
   void state_rhs(std::span<const double> x, const std::vector<Command>& commands,
                  std::span<double> dxdt) const;
 
+  const ControlSettings& control_of(std::size_t robot) const {
+    return escape_.escaping(robot) ? escape_.control : control_;
+  }
+
   const WorldSnapshot* snapshot_;
   const Strategy* strategy_;
   ControlSettings control_;
   std::vector<double> headings_;
   double threshold_;
+  EscapeCommands escape_;
 };
 
 /// Packs the positions into the ODE state (x, y per robot).

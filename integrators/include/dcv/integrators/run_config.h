@@ -63,11 +63,19 @@ struct QuadratureConfig {
   int max_evaluations = 200000;      ///< per integral; beyond it the estimate is returned
 };
 
+/// What a run does when the stall criterion still holds after the rounds of stall
+/// perturbations (docs/time-integration.md, "Stall escape").
+enum class StallEscape {
+  kNone,             ///< the run ends `stalled` (the thesis's simulator; deadlocks of Fig. 4.12a/4.13a)
+  kNearestFrontier,  ///< robots with frontier left follow MinDist (5.2.1) until new area is sensed
+};
+
 struct SeparatrixConfig {
   /// equilibrium_measure (strategy.h: ‖m_φ − p_i‖ in m for the centroidal strategies, else
   /// ‖∂H_i/∂p_i‖) below this with frontier left → event
   double gradient_threshold = 1e-6;
   double perturbation = 0.05;        ///< m; magnitude of the seeded random displacement
+  StallEscape stall_escape = StallEscape::kNearestFrontier;
 };
 
 struct RunConfig {
@@ -119,12 +127,14 @@ const char* to_string(DynamicsKind);
 const char* to_string(TimeMode);
 const char* to_string(DensityKind);
 const char* to_string(HeadingSearch);
+const char* to_string(StallEscape);
 /// Inverse of to_string; empty if `name` is not one of them.
 std::optional<StrategyKind> strategy_from_string(const std::string& name);
 std::optional<DynamicsKind> dynamics_from_string(const std::string& name);
 std::optional<TimeMode> time_mode_from_string(const std::string& name);
 std::optional<DensityKind> density_from_string(const std::string& name);
 std::optional<HeadingSearch> heading_search_from_string(const std::string& name);
+std::optional<StallEscape> stall_escape_from_string(const std::string& name);
 
 /// Checks every value (σ > 0, ranges > 0, ε ≥ 0, N ≥ 1, tolerances > 0, ...). Throws
 /// InputError(where, field, fault) naming the first impossible field.

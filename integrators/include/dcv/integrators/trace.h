@@ -66,6 +66,7 @@ struct SolverSummary {
   long euler_steps = 0;          ///< explicit steps of the sliding-mode fallback (continuous)
   long euler_evaluations = 0;    ///< right-hand-side evaluations of those steps
   long cvode_failures = 0;       ///< CVODE step failures handed to the explicit steps
+  long stall_escapes = 0;        ///< stall escapes begun (docs/time-integration.md)
 };
 
 struct Trace {
