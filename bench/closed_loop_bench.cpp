@@ -49,12 +49,12 @@ const Scene& scene() {
 
 void BM_RightHandSide(benchmark::State& state) {
   const Scene& s = scene();
-  static constexpr StrategyKind kKinds[] = {StrategyKind::kMinDist, StrategyKind::kCentroidal,
-                                            StrategyKind::kOrientation};
+  static constexpr StrategyType kKinds[] = {StrategyType::kMinDist, StrategyType::kCentroidal,
+                                            StrategyType::kOrientation};
   RunConfig config;
   config.map = "four_rooms_15x10";
   config.strategy = kKinds[state.range(0)];
-  const auto strategy = make_strategy(strategy_type(config.strategy), strategy_parameters(config));
+  const auto strategy = make_strategy(config.strategy, strategy_parameters(config));
   const ClosedLoopModel model(*s.snapshot, *strategy, control_settings(config),
                               std::vector<double>(s.positions.size(), 0.0),
                               config.separatrix.gradient_threshold);

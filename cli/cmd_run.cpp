@@ -5,13 +5,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "atomic_file.h"
@@ -20,6 +24,7 @@
 #include "dcv/engine/explored/explored_set.h"
 #include "dcv/engine/geodesic/voronoi.h"
 #include "dcv/integrators/exploration.h"
+#include "dcv/integrators/run_config_fields.h"
 #include "dcv/maps/input_error.h"
 #include "run_config_json.h"
 #include "svg_picture.h"
@@ -30,13 +35,118 @@ namespace {
 
 struct RunFlags {
   std::string config;
-  std::optional<std::string> map, strategy, dynamics, time, out, svg;
-  std::optional<int> robots;
-  std::vector<std::string> start;
-  std::optional<std::uint64_t> seed;
-  std::optional<double> sensing_range, integration_range, epsilon, sigma, theta, speed, gain,
-      t_max;
+  /// The raw text of every field's flag that was given, by the field's key
+  /// (run_config_fields.h); std::map: the references CLI11 holds stay valid.
+  std::map<std::string, std::optional<std::string>> fields;
+  std::vector<std::string> start;  ///< --start x,y (repeatable)
   std::optional<double> progress;  ///< simulated time between progress lines on stderr
+};
+
+/// `sensing_range` → `--sensing-range`, `solver.max_step` → `--solver.max-step`.
+std::string flag_name(const char* key) {
+  std::string flag = std::string("--") + key;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
+}
+
+/// One flag per field of run_config_fields.h (a visitor).
+class FlagRegistrar {
+ public:
+  FlagRegistrar(CLI::App& cmd, RunFlags& flags) : cmd_(cmd), flags_(flags) {}
+  void text(const FieldSpec& f, const std::string&) { add(f, f.help); }
+  template <class E>
+  void choice(const FieldSpec& f, E, NameTable<E> names) {
+    std::string help = std::string(f.help) + ": " + names_list(names);
+    add(f, help);
+  }
+  void number(const FieldSpec& f, double) { add(f, f.help); }
+  void integer(const FieldSpec& f, int) { add(f, f.help); }
+  void seed(const FieldSpec& f, std::uint64_t) { add(f, f.help); }
+  void robot_count(const FieldSpec& f, const std::optional<int>&) {
+    cmd_.add_option(flag_name(f.key) + ",-N", flags_.fields[f.key], f.help);
+  }
+  void points(const FieldSpec& f, const std::vector<Vec2>&) {
+    cmd_.add_option(flag_name(f.key), flags_.start, f.help);
+  }
+
+ private:
+  void add(const FieldSpec& f, const std::string& help) {
+    cmd_.add_option(flag_name(f.key), flags_.fields[f.key], help);
+  }
+  CLI::App& cmd_;
+  RunFlags& flags_;
+};
+
+Vec2 parse_point(const std::string& text, std::size_t index);
+
+/// The flags given, as a JSON object of the config's keys (a visitor): applied on top of
+/// the config file by the same reader, so flags obey the same types and limits.
+class FlagOverlay {
+ public:
+  explicit FlagOverlay(const RunFlags& flags) : flags_(flags) {}
+  void text(const FieldSpec& f, const std::string&) {
+    if (const auto* t = given(f)) slot(f) = *t;
+  }
+  template <class E>
+  void choice(const FieldSpec& f, E, NameTable<E>) {
+    if (const auto* t = given(f)) slot(f) = *t;
+  }
+  void number(const FieldSpec& f, double) {
+    const std::string* t = given(f);
+    if (!t) return;
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(t->data(), t->data() + t->size(), v);
+    if (ec != std::errc() || end != t->data() + t->size() || !std::isfinite(v)) {
+      throw InputError("command line", flag_name(f.key), "must be a finite number, got '" + *t + "'");
+    }
+    slot(f) = v;
+  }
+  void integer(const FieldSpec& f, int) { signed_integer(f); }
+  void robot_count(const FieldSpec& f, const std::optional<int>&) { signed_integer(f); }
+  void seed(const FieldSpec& f, std::uint64_t) {
+    const std::string* t = given(f);
+    if (!t) return;
+    std::uint64_t v = 0;
+    const auto [end, ec] = std::from_chars(t->data(), t->data() + t->size(), v);
+    if (ec != std::errc() || end != t->data() + t->size()) {
+      throw InputError("command line", flag_name(f.key),
+                       "must be a non-negative integer, got '" + *t + "'");
+    }
+    slot(f) = v;
+  }
+  void points(const FieldSpec& f, const std::vector<Vec2>&) {
+    if (flags_.start.empty()) return;
+    nlohmann::json& a = slot(f);
+    a = nlohmann::json::array();
+    for (std::size_t i = 0; i < flags_.start.size(); ++i) {
+      const Vec2 p = parse_point(flags_.start[i], i);
+      a.push_back({p.x, p.y});
+    }
+  }
+  nlohmann::json result() && { return std::move(j_); }
+
+ private:
+  const std::string* given(const FieldSpec& f) const {
+    const auto it = flags_.fields.find(f.key);
+    return it == flags_.fields.end() || !it->second ? nullptr : &*it->second;
+  }
+  void signed_integer(const FieldSpec& f) {
+    const std::string* t = given(f);
+    if (!t) return;
+    std::int64_t v = 0;
+    const auto [end, ec] = std::from_chars(t->data(), t->data() + t->size(), v);
+    if (ec != std::errc() || end != t->data() + t->size()) {
+      throw InputError("command line", flag_name(f.key), "must be an integer, got '" + *t + "'");
+    }
+    slot(f) = v;
+  }
+  nlohmann::json& slot(const FieldSpec& f) {
+    const std::string key = f.key;
+    const auto dot = key.find('.');
+    return dot == std::string::npos ? j_[key] : j_[key.substr(0, dot)][key.substr(dot + 1)];
+  }
+  const RunFlags& flags_;
+  nlohmann::json j_ = nlohmann::json::object();
 };
 
 /// `--progress T`: one line on stderr at the first mapping update at or after every multiple
@@ -73,56 +183,17 @@ Vec2 parse_point(const std::string& text, std::size_t index) {
   return Vec2{x, y};
 }
 
-template <class E>
-E parse_enum(const std::string& flag, const std::string& value, std::optional<E> parsed,
-             const char* choices) {
-  if (!parsed) {
-    throw InputError("", flag, "unknown value '" + value + "' (one of " + choices + ")");
-  }
-  return *parsed;
-}
-
 RunConfig assemble_config(const RunFlags& f) {
   RunConfig c = f.config.empty() ? RunConfig{} : read_config_file(f.config);
-  if (f.map) c.map = *f.map;
-  if (f.strategy) {
-    c.strategy = parse_enum("--strategy", *f.strategy, strategy_from_string(*f.strategy),
-                            "centroidal, orientation, mindist, coverage-cover, coverage-area, "
-                            "coverage-lim");
-  }
-  if (f.dynamics) {
-    c.dynamics = parse_enum("--dynamics", *f.dynamics, dynamics_from_string(*f.dynamics),
-                            "normalised, single-integrator");
-  }
-  if (f.time) {
-    c.time = parse_enum("--time", *f.time, time_mode_from_string(*f.time), "continuous, discrete");
-  }
-  if (f.robots) c.robots = *f.robots;
-  if (!f.start.empty()) {
-    c.start.clear();
-    for (std::size_t i = 0; i < f.start.size(); ++i) c.start.push_back(parse_point(f.start[i], i));
-    if (!f.robots) c.robots.reset();
-  } else if (f.robots) {
-    c.start.clear();  // --robots N alone asks for random starts
-  }
-  if (f.seed) c.seed = *f.seed;
-  if (f.sensing_range) c.sensing_range = *f.sensing_range;
-  if (f.integration_range) c.integration_range = *f.integration_range;
-  if (f.epsilon) c.epsilon = *f.epsilon;
-  if (f.sigma) c.sigma = *f.sigma;
-  if (f.theta) c.theta = *f.theta;
-  if (f.speed) c.speed = *f.speed;
-  if (f.gain) c.gain = *f.gain;
-  if (f.t_max) c.t_max = *f.t_max;
-  if (f.out) c.out = *f.out;
-  if (f.svg) c.svg = *f.svg;
-  // The flags obey the same limits as the config file's keys (docs/run-config.md): the
-  // assembled config goes once more through the reader. The file's own values passed it
-  // already, so a failure here names a flag's field, e.g. "command line: t_max: …".
-  {
-    RunConfig checked;
-    apply_config_json(nlohmann::json::parse(json_text(config_to_json(c))), checked, "command line");
-  }
+  FlagOverlay overlay_builder(f);
+  visit_fields(std::as_const(c), overlay_builder);
+  const nlohmann::json overlay = std::move(overlay_builder).result();
+  // --start without --robots drops the file's robot count; --robots N alone asks for
+  // random starts (drops the file's starts).
+  const bool robots_given = overlay.contains("robots");
+  if (overlay.contains("start") && !robots_given) c.robots.reset();
+  if (robots_given && !overlay.contains("start")) c.start.clear();
+  apply_config_json(overlay, c, "command line");
   validate(c, f.config.empty() ? std::string("command line") : f.config);
   return c;
 }
@@ -198,24 +269,10 @@ void add_run_command(CLI::App& app) {
   auto f = std::make_shared<RunFlags>();
   CLI::App* cmd = app.add_subcommand("run", "Run an exploration (trace JSON and SVG picture)");
   cmd->add_option("--config", f->config, "Run config JSON (docs/run-config.md)");
-  cmd->add_option("--map", f->map, "Map file");
-  cmd->add_option("--strategy", f->strategy, "centroidal|orientation|mindist|coverage-...");
-  cmd->add_option("--robots,-N", f->robots, "Number of robots (random starts in Q_eps)");
-  cmd->add_option("--start", f->start, "Start position x,y (repeatable)");
-  cmd->add_option("--seed", f->seed, "Seed of random starts and perturbations");
-  cmd->add_option("--sensing-range", f->sensing_range, "Sensing range r [m]");
-  cmd->add_option("--integration-range", f->integration_range, "Integration range r̄ [m]");
-  cmd->add_option("--epsilon", f->epsilon, "ε-contraction [m]");
-  cmd->add_option("--sigma", f->sigma, "σ of the density (4.5) [m]");
-  cmd->add_option("--theta", f->theta, "θ of the performance function (4.41) [rad]");
-  cmd->add_option("--speed", f->speed, "Speed v [m/s or m per iteration]");
-  cmd->add_option("--gain", f->gain, "Gain k of u = -k dH/dp");
-  cmd->add_option("--dynamics", f->dynamics,
-                  "normalised|single-integrator|unicycle|double-integrator");
-  cmd->add_option("--time", f->time, "continuous|discrete");
-  cmd->add_option("--t-max", f->t_max, "End time [s or iterations]");
-  cmd->add_option("--out", f->out, "Trace file (JSON)");
-  cmd->add_option("--svg", f->svg, "Picture file (SVG)");
+  // One flag per config field (run_config_fields.h); a flag overrides the file's value.
+  FlagRegistrar registrar(*cmd, *f);
+  const RunConfig defaults;
+  visit_fields(defaults, registrar);
   cmd->add_option("--progress", f->progress,
                   "A progress line on stderr every T of simulated time [s or iterations]");
   cmd->callback([f] { run(*f); });

@@ -1,11 +1,14 @@
+// RunConfig ⇄ JSON: two visitors of the field list (integrators/run_config_fields.h).
 #include "run_config_json.h"
 
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
+#include "dcv/integrators/run_config_fields.h"
 #include "dcv/maps/input_error.h"
 #include "dcv/maps/json_input.h"
 #include "dcv/maps/map_limits.h"
@@ -13,40 +16,16 @@
 namespace dcv::cli {
 namespace {
 
-// Upper limits of the numeric fields (docs/run-config.md, "Limits"): far beyond any
-// meaningful run on a map within |x|, |y| ≤ 1e6 m (map_limits.h), small enough that no
-// derived count (chords per circle, trace samples, robots) exhausts memory or time.
-constexpr double kLength = 1e7;     // m: ranges, σ, ε, spacings (the map's diagonal ≤ 2.9e6 m)
-constexpr double kSpeed = 1e7;      // m/s
-constexpr double kRate = 1e9;       // gains, 1/s and rad/s; accelerations, m/s²; thresholds
-constexpr double kTime = 1e7;       // s (or iterations): t_max, spacings, steps (115 days)
-constexpr double kTolerance = 1.0;  // relative tolerances
-constexpr double kQuadratureAbs = 1e12;  // m², m³, m⁴
-constexpr double kMinTheta = 1e-3;       // rad; the heading search samples 2π in θ/8 steps
-constexpr double kMaxTheta = 1e3;        // rad
-constexpr long kMaxRobots = 1000;
-constexpr long kMaxEvaluations = 1'000'000'000;
-constexpr double kMaxSamples = 1e7;      // t_max / sample_spacing: trace samples
-constexpr double kMinSagittaRatio = 1e-9;  // sagitta / sensing_range: ≤ ~7e4 chords a circle
-constexpr double kMaxSteps = 1e9;          // t_max / solver.min_step: the most solver steps
-
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-void require_at_most(const std::string& where, const std::string& path, double v, double max) {
-  if (!(std::isfinite(v) && std::abs(v) <= max)) {
-    throw InputError(where, path,
-                     "must be a finite number of magnitude at most " + number_text(max) + ", got " +
-                         number_text(v));
-  }
+/// "solver.max_step" → ("solver", "max_step"); "sigma" → ("", "sigma").
+std::pair<std::string, std::string> split_key(const std::string& key) {
+  const auto dot = key.find('.');
+  if (dot == std::string::npos) return {"", key};
+  return {key.substr(0, dot), key.substr(dot + 1)};
 }
 
 /// An integer in [−max, max] (the JSON number may be of any size).
-int read_integer(const nlohmann::json& v, const std::string& where, const std::string& path,
-                 long max) {
+long read_integer(const nlohmann::json& v, const std::string& where, const std::string& path,
+                  long max) {
   if (!v.is_number_integer()) throw InputError(where, path, "must be an integer");
   const bool fits = v.is_number_unsigned()
                         ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(max)
@@ -55,71 +34,8 @@ int read_integer(const nlohmann::json& v, const std::string& where, const std::s
     throw InputError(where, path, "must be an integer of magnitude at most " + std::to_string(max) +
                                       ", got " + v.dump());
   }
-  return static_cast<int>(v.get<std::int64_t>());
+  return static_cast<long>(v.get<std::int64_t>());
 }
-
-/// Reads the fields of one JSON object, remembering which keys were used, so that the
-/// leftovers can be reported as unknown.
-class ObjectReader {
- public:
-  ObjectReader(const nlohmann::json& j, std::string where, std::string prefix)
-      : j_(j), where_(std::move(where)), prefix_(std::move(prefix)) {
-    if (!j_.is_object()) throw InputError(where_, prefix_.empty() ? "(top level)" : prefix_,
-                                          "must be a JSON object");
-  }
-
-  std::string path(const std::string& key) const {
-    return prefix_.empty() ? key : prefix_ + "." + key;
-  }
-  const std::string& where() const { return where_; }
-
-  const nlohmann::json* get(const std::string& key) {
-    used_.insert(key);
-    const auto it = j_.find(key);
-    return it == j_.end() ? nullptr : &*it;
-  }
-
-  /// A number; |value| ≤ `max` (kLength, kRate, ... above: the limits of docs/run-config.md).
-  void number(const std::string& key, double& out, double max) {
-    if (const auto* v = get(key)) {
-      if (!v->is_number()) throw InputError(where_, path(key), "must be a number");
-      out = v->get<double>();
-      require_at_most(where_, path(key), out, max);
-    }
-  }
-  void integer(const std::string& key, int& out, long max) {
-    if (const auto* v = get(key)) out = read_integer(*v, where_, path(key), max);
-  }
-  void string(const std::string& key, std::string& out) {
-    if (const auto* v = get(key)) {
-      if (!v->is_string()) throw InputError(where_, path(key), "must be a string");
-      out = v->get<std::string>();
-    }
-  }
-  template <class E, class Parse>
-  void choice(const std::string& key, E& out, Parse parse, const char* allowed) {
-    if (!get(key)) return;
-    std::string name;
-    string(key, name);
-    const auto parsed = parse(name);
-    if (!parsed) {
-      throw InputError(where_, path(key), "unknown value \"" + name + "\"; allowed: " + allowed);
-    }
-    out = *parsed;
-  }
-
-  void reject_unknown() const {
-    for (const auto& [key, value] : j_.items()) {
-      if (!used_.count(key)) throw InputError(where_, path(key), "unknown key");
-    }
-  }
-
- private:
-  const nlohmann::json& j_;
-  std::string where_;
-  std::string prefix_;
-  std::set<std::string> used_;
-};
 
 Vec2 read_point(const nlohmann::json& v, const std::string& where, const std::string& path) {
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
@@ -132,110 +48,135 @@ Vec2 read_point(const nlohmann::json& v, const std::string& where, const std::st
   return p;
 }
 
-/// The limits that relate two fields (each may come from the defaults).
-void check_relations(const RunConfig& c, const std::string& where) {
-  if (c.theta > 0.0 && c.theta < kMinTheta) {
-    throw InputError(where, "theta", "must be at least " + number_text(kMinTheta) + " rad, got " +
-                                         number_text(c.theta));
+/// JSON → RunConfig: reads each field present, type- and limit-checked, and remembers the
+/// keys used so that the leftovers can be reported as unknown.
+class JsonReader {
+ public:
+  JsonReader(const nlohmann::json& j, std::string where) : j_(j), where_(std::move(where)) {
+    if (!j_.is_object()) throw InputError(where_, "(top level)", "must be a JSON object");
   }
-  if (c.sagitta > 0.0 && c.sensing_range > 0.0 && c.sagitta < kMinSagittaRatio * c.sensing_range) {
-    throw InputError(where, "sagitta",
-                     "must be at least 1e-9 x sensing_range (" +
-                         number_text(kMinSagittaRatio * c.sensing_range) + " m), got " +
-                         number_text(c.sagitta));
+
+  void text(const FieldSpec& f, std::string& out) {
+    if (const auto* v = find(f)) {
+      if (!v->is_string()) throw InputError(where_, f.key, "must be a string");
+      out = v->get<std::string>();
+    }
   }
-  if (c.solver.min_step > 0.0 && c.t_max / c.solver.min_step > kMaxSteps) {
-    throw InputError(where, "solver.min_step",
-                     "allows more than 1e9 steps up to t_max (t_max / solver.min_step = " +
-                         number_text(c.t_max / c.solver.min_step) + ")");
+  template <class E>
+  void choice(const FieldSpec& f, E& out, NameTable<E> names) {
+    std::string name;
+    if (!find(f)) return;
+    text(f, name);
+    const std::optional<E> parsed = value_named(names, name);
+    if (!parsed) {
+      throw InputError(where_, f.key,
+                       "unknown value \"" + name + "\"; allowed: " + names_list(names));
+    }
+    out = *parsed;
   }
-  if (c.sample_spacing > 0.0 && c.t_max / c.sample_spacing > kMaxSamples) {
-    throw InputError(where, "sample_spacing",
-                     "gives more than 1e7 trace samples up to t_max (t_max / sample_spacing = " +
-                         number_text(c.t_max / c.sample_spacing) + ")");
+  void number(const FieldSpec& f, double& out) {
+    if (const auto* v = find(f)) {
+      if (!v->is_number()) throw InputError(where_, f.key, "must be a number");
+      out = v->get<double>();
+      check_upper_limit(f, out, where_);
+    }
   }
-}
+  void integer(const FieldSpec& f, int& out) {
+    if (const auto* v = find(f)) {
+      out = static_cast<int>(read_integer(*v, where_, f.key, static_cast<long>(f.max)));
+    }
+  }
+  void robot_count(const FieldSpec& f, std::optional<int>& out) {
+    if (const auto* v = find(f); v && !v->is_null()) {
+      out = static_cast<int>(read_integer(*v, where_, f.key, static_cast<long>(f.max)));
+    }
+  }
+  void points(const FieldSpec& f, std::vector<Vec2>& out) {
+    if (const auto* v = find(f)) {
+      if (!v->is_array()) throw InputError(where_, f.key, "must be an array of points [x, y]");
+      out.clear();
+      for (std::size_t i = 0; i < v->size(); ++i) {
+        out.push_back(read_point((*v)[i], where_, std::string(f.key) + "[" + std::to_string(i) + "]"));
+      }
+    }
+  }
+  void seed(const FieldSpec& f, std::uint64_t& out) {
+    if (const auto* v = find(f)) {
+      if (!v->is_number_unsigned()) throw InputError(where_, f.key, "must be a non-negative integer");
+      out = v->get<std::uint64_t>();
+    }
+  }
+
+  /// Every key of the object (and of its nested groups) not a field is an error.
+  void reject_unknown() const {
+    for (const auto& [key, value] : j_.items()) {
+      if (const auto group = groups_.find(key); group != groups_.end()) {
+        for (const auto& [inner, unused] : value.items()) {
+          if (!group->second.count(inner)) throw InputError(where_, key + "." + inner, "unknown key");
+        }
+      } else if (!top_.count(key)) {
+        throw InputError(where_, key, "unknown key");
+      }
+    }
+  }
+
+ private:
+  /// The JSON value of the field, or null if absent; a group that is not an object is an error.
+  const nlohmann::json* find(const FieldSpec& f) {
+    const auto [group, key] = split_key(f.key);
+    if (group.empty()) {
+      top_.insert(key);
+      const auto it = j_.find(key);
+      return it == j_.end() ? nullptr : &*it;
+    }
+    groups_[group].insert(key);
+    const auto g = j_.find(group);
+    if (g == j_.end()) return nullptr;
+    if (!g->is_object()) throw InputError(where_, group, "must be a JSON object");
+    const auto it = g->find(key);
+    return it == g->end() ? nullptr : &*it;
+  }
+
+  const nlohmann::json& j_;
+  std::string where_;
+  std::set<std::string> top_;                            ///< keys of the top level
+  std::map<std::string, std::set<std::string>> groups_;  ///< nested object → its keys
+};
+
+/// RunConfig → JSON, every field in the order of the list.
+class JsonWriter {
+ public:
+  void text(const FieldSpec& f, const std::string& v) { slot(f) = v; }
+  template <class E>
+  void choice(const FieldSpec& f, E v, NameTable<E>) { slot(f) = to_string(v); }
+  void number(const FieldSpec& f, double v) { slot(f) = v; }
+  void integer(const FieldSpec& f, int v) { slot(f) = v; }
+  void robot_count(const FieldSpec& f, const std::optional<int>& v) {
+    slot(f) = v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json();
+  }
+  void points(const FieldSpec& f, const std::vector<Vec2>& v) {
+    nlohmann::ordered_json& a = slot(f);
+    a = nlohmann::ordered_json::array();
+    for (const Vec2& p : v) a.push_back({p.x, p.y});
+  }
+  void seed(const FieldSpec& f, std::uint64_t v) { slot(f) = v; }
+  nlohmann::ordered_json result() && { return std::move(j_); }
+
+ private:
+  nlohmann::ordered_json& slot(const FieldSpec& f) {
+    const auto [group, key] = split_key(f.key);
+    return group.empty() ? j_[key] : j_[group][key];
+  }
+  nlohmann::ordered_json j_ = nlohmann::ordered_json::object();
+};
 
 }  // namespace
 
 void apply_config_json(const nlohmann::json& j, RunConfig& c, const std::string& where) {
-  ObjectReader r(j, where, "");
-  r.string("map", c.map);
-  r.choice("strategy", c.strategy, strategy_from_string,
-           "centroidal, orientation, mindist, coverage-cover, coverage-area, coverage-lim");
-  r.choice("dynamics", c.dynamics, dynamics_from_string,
-           "normalised, single-integrator, unicycle, double-integrator");
-  r.choice("time", c.time, time_mode_from_string, "continuous, discrete");
-  r.choice("density", c.density, density_from_string, "gaussian, negative-distance");
-  r.choice("heading_search", c.heading_search, heading_search_from_string, "local, global");
-  if (const auto* v = r.get("robots"); v && !v->is_null()) {
-    c.robots = read_integer(*v, where, "robots", kMaxRobots);
-  }
-  if (const auto* v = r.get("start")) {
-    if (!v->is_array()) throw InputError(where, "start", "must be an array of points [x, y]");
-    c.start.clear();
-    for (std::size_t i = 0; i < v->size(); ++i) {
-      c.start.push_back(read_point((*v)[i], where, "start[" + std::to_string(i) + "]"));
-    }
-  }
-  if (const auto* v = r.get("seed")) {
-    if (!v->is_number_unsigned()) {
-      throw InputError(where, "seed", "must be a non-negative integer");
-    }
-    c.seed = v->get<std::uint64_t>();
-  }
-  r.number("sensing_range", c.sensing_range, kLength);
-  r.number("integration_range", c.integration_range, kLength);
-  r.number("epsilon", c.epsilon, kLength);
-  r.number("sigma", c.sigma, kLength);
-  r.number("theta", c.theta, kMaxTheta);
-  r.number("speed", c.speed, kSpeed);
-  r.number("gain", c.gain, kRate);
-  r.number("max_speed", c.max_speed, kSpeed);
-  r.number("sagitta", c.sagitta, kLength);
-  r.number("t_max", c.t_max, kTime);
-  r.number("target_fraction", c.target_fraction, kTolerance);
-  r.number("sample_spacing", c.sample_spacing, kTime);
-  if (const auto* v = r.get("solver")) {
-    ObjectReader s(*v, where, "solver");
-    s.number("relative_tolerance", c.solver.relative_tolerance, kTolerance);
-    s.number("absolute_tolerance", c.solver.absolute_tolerance, kLength);
-    s.number("max_step", c.solver.max_step, kTime);
-    s.number("mapping_spacing", c.solver.mapping_spacing, kLength);
-    s.number("min_step", c.solver.min_step, kTime);
-    s.reject_unknown();
-  }
-  if (const auto* v = r.get("quadrature")) {
-    ObjectReader s(*v, where, "quadrature");
-    s.number("relative_tolerance", c.quadrature.relative_tolerance, kTolerance);
-    s.number("absolute_tolerance", c.quadrature.absolute_tolerance, kQuadratureAbs);
-    s.integer("max_evaluations", c.quadrature.max_evaluations, kMaxEvaluations);
-    s.reject_unknown();
-  }
-  if (const auto* v = r.get("unicycle")) {
-    ObjectReader s(*v, where, "unicycle");
-    s.number("turn_rate_gain", c.unicycle.turn_rate_gain, kRate);
-    s.number("max_turn_rate", c.unicycle.max_turn_rate, kRate);
-    s.reject_unknown();
-  }
-  if (const auto* v = r.get("double_integrator")) {
-    ObjectReader s(*v, where, "double_integrator");
-    s.number("velocity_gain", c.double_integrator.velocity_gain, kRate);
-    s.number("max_acceleration", c.double_integrator.max_acceleration, kRate);
-    s.reject_unknown();
-  }
-  if (const auto* v = r.get("separatrix")) {
-    ObjectReader s(*v, where, "separatrix");
-    s.number("gradient_threshold", c.separatrix.gradient_threshold, kRate);
-    s.number("perturbation", c.separatrix.perturbation, kLength);
-    s.choice("stall_escape", c.separatrix.stall_escape, stall_escape_from_string,
-             "nearest-frontier, none");
-    s.reject_unknown();
-  }
-  r.string("out", c.out);
-  r.string("svg", c.svg);
-  r.reject_unknown();
-  check_relations(c, where);
+  JsonReader reader(j, where);
+  visit_fields(c, reader);
+  reader.reject_unknown();
+  check_limits_between_fields(c, where);
 }
 
 RunConfig parse_config_text(std::string_view text, const std::string& label) {
@@ -253,47 +194,9 @@ RunConfig read_config_file(const std::string& path) {
 }
 
 nlohmann::ordered_json config_to_json(const RunConfig& c) {
-  nlohmann::ordered_json j;
-  j["map"] = c.map;
-  j["strategy"] = to_string(c.strategy);
-  j["dynamics"] = to_string(c.dynamics);
-  j["time"] = to_string(c.time);
-  j["density"] = to_string(c.density);
-  j["heading_search"] = to_string(c.heading_search);
-  j["robots"] = c.robots ? nlohmann::ordered_json(*c.robots) : nlohmann::ordered_json();
-  j["start"] = nlohmann::ordered_json::array();
-  for (const Vec2& p : c.start) j["start"].push_back({p.x, p.y});
-  j["seed"] = c.seed;
-  j["sensing_range"] = c.sensing_range;
-  j["integration_range"] = c.integration_range;
-  j["epsilon"] = c.epsilon;
-  j["sigma"] = c.sigma;
-  j["theta"] = c.theta;
-  j["speed"] = c.speed;
-  j["gain"] = c.gain;
-  j["max_speed"] = c.max_speed;
-  j["sagitta"] = c.sagitta;
-  j["t_max"] = c.t_max;
-  j["target_fraction"] = c.target_fraction;
-  j["sample_spacing"] = c.sample_spacing;
-  j["solver"] = {{"relative_tolerance", c.solver.relative_tolerance},
-                 {"absolute_tolerance", c.solver.absolute_tolerance},
-                 {"max_step", c.solver.max_step},
-                 {"mapping_spacing", c.solver.mapping_spacing},
-                 {"min_step", c.solver.min_step}};
-  j["quadrature"] = {{"relative_tolerance", c.quadrature.relative_tolerance},
-                     {"absolute_tolerance", c.quadrature.absolute_tolerance},
-                     {"max_evaluations", c.quadrature.max_evaluations}};
-  j["separatrix"] = {{"gradient_threshold", c.separatrix.gradient_threshold},
-                     {"perturbation", c.separatrix.perturbation},
-                     {"stall_escape", to_string(c.separatrix.stall_escape)}};
-  j["unicycle"] = {{"turn_rate_gain", c.unicycle.turn_rate_gain},
-                   {"max_turn_rate", c.unicycle.max_turn_rate}};
-  j["double_integrator"] = {{"velocity_gain", c.double_integrator.velocity_gain},
-                            {"max_acceleration", c.double_integrator.max_acceleration}};
-  j["out"] = c.out;
-  j["svg"] = c.svg;
-  return j;
+  JsonWriter writer;
+  visit_fields(c, writer);
+  return std::move(writer).result();
 }
 
 }  // namespace dcv::cli

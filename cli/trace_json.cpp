@@ -88,7 +88,9 @@ nlohmann::ordered_json trace_to_json(const RunConfig& config, const PolygonMap& 
                  {"euler_steps", s.euler_steps},
                  {"euler_evaluations", s.euler_evaluations},
                  {"cvode_failures", s.cvode_failures},
-                 {"stall_escapes", s.stall_escapes}};
+                 {"stall_escapes", s.stall_escapes},
+                 {"error_test_failures", s.error_test_failures},
+                 {"nonlinear_failures", s.nonlinear_failures}};
   j["status"] = to_string(trace.status);
   j["status_message"] = trace.status_message;
   j["final_time"] = trace.final_time;

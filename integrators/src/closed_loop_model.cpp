@@ -10,31 +10,15 @@
 
 namespace dcv {
 
-StrategyType strategy_type(StrategyKind kind) {
-  switch (kind) {
-    case StrategyKind::kCentroidal: return StrategyType::kCentroidal;
-    case StrategyKind::kOrientation: return StrategyType::kOrientation;
-    case StrategyKind::kMinDist: return StrategyType::kMinDist;
-    case StrategyKind::kCoverageCover: return StrategyType::kCoverageCover;
-    case StrategyKind::kCoverageArea: return StrategyType::kCoverageArea;
-    case StrategyKind::kCoverageLimited: return StrategyType::kCoverageLimited;
-  }
-  throw std::invalid_argument("unknown strategy kind");
-}
-
 StrategyParameters strategy_parameters(const RunConfig& c) {
   StrategyParameters p;
   p.integration_range = c.integration_range;
   p.epsilon = c.epsilon;
-  p.quadrature.relative = c.quadrature.relative_tolerance;
-  p.quadrature.absolute = c.quadrature.absolute_tolerance;
-  p.quadrature.max_evaluations = c.quadrature.max_evaluations;
+  p.quadrature = c.quadrature;
   p.sigma = c.sigma;
   p.theta = c.theta;
-  p.density = c.density == DensityKind::kGaussian ? FrontierDensityKind::kGaussian
-                                                   : FrontierDensityKind::kNegativeDistance;
-  p.heading_search = c.heading_search == HeadingSearch::kLocal ? HeadingSearchMode::kLocal
-                                                               : HeadingSearchMode::kGlobal;
+  p.density = c.density;
+  p.heading_search = c.heading_search;
   return p;
 }
 
@@ -49,7 +33,7 @@ ControlSettings control_settings(const RunConfig& c) {
   // (4.44) and MinDist (3.27), whose heading at the first waypoint of the geodesic path
   // points into the wall when that waypoint is a corner or a frontier end on the wall.
   // The slide distance is r̄ for both (docs/strategies.md).
-  if ((c.strategy == StrategyKind::kOrientation || c.strategy == StrategyKind::kMinDist) &&
+  if ((c.strategy == StrategyType::kOrientation || c.strategy == StrategyType::kMinDist) &&
       c.time == TimeMode::kContinuous) {
     s.wall_slide_distance = c.integration_range;
   }

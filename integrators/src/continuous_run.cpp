@@ -135,10 +135,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
   long next_sample = 1;
   SolverStatistics stats;
   const auto record_statistics = [&](const SolverStatistics& s) {
-    loop.trace().solver.steps = s.steps;
-    loop.trace().solver.rhs_evaluations = s.rhs_evaluations;
-    loop.trace().solver.event_evaluations = s.event_evaluations;
-    loop.trace().solver.reinitialisations = s.reinitialisations;
+    static_cast<SolverStatistics&>(loop.trace().solver) = s;
   };
   const auto finish = [&](RunStatus status, std::string message) {
     record_statistics(stats);
@@ -169,14 +166,11 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     auto model = model_of_snapshot();
     SegmentedSystem system(model->dimension());
     system.use(model.get());
-    CvodeOptions options;
-    options.relative_tolerance = config.solver.relative_tolerance;
-    options.absolute_tolerance = config.solver.absolute_tolerance;
-    options.max_step = config.solver.max_step;
+    CvodeOptions options = config.solver.cvode;
     // Every step ends in a mapping update and a re-initialisation: with CVODE's own
     // estimate each segment would restart from a tiny step and the steps would never grow.
     // Start each segment at max_step; the error test shrinks it where needed.
-    options.initial_step = config.solver.max_step;
+    options.initial_step = config.solver.cvode.max_step;
     CvodeIntegrator integrator(system, t, x, options);
     // The end of a segment at t_end with the state x: the mapping update at the robots'
     // positions, the seeded perturbation of the robots whose separatrix event fired, the
@@ -217,7 +211,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       if (t >= config.t_max) return finish(RunStatus::kTMax, "t_max reached with frontier left");
       if (euler_mode) {
         EulerStreak e = euler_streak(*model, loop, dynamics, t, x, min_step,
-                                     config.solver.max_step, config.solver.mapping_spacing,
+                                     config.solver.cvode.max_step, config.solver.mapping_spacing,
                                      config.t_max);
         loop.trace().solver.euler_steps += e.steps;
         loop.trace().solver.euler_evaluations += e.evaluations;
@@ -285,7 +279,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       // where needed), which saves the rejections of a restart at max_step.
       euler_mode = h_taken < min_step;
       end_segment(t1, r.status == StepStatus::kEvent ? r.fired_events : std::vector<int>{},
-                  std::clamp(2.0 * h_taken, min_step, config.solver.max_step));
+                  std::clamp(2.0 * h_taken, min_step, config.solver.cvode.max_step));
     }
   }
 }

@@ -53,7 +53,7 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
         // (Cor. 4.2/4.4): the seeded perturbation replaces its step.
         if (!loop.snapshot().share(i).empty() &&
             equilibrium_measure(c) < config.separatrix.gradient_threshold && !coverage &&
-            config.strategy != StrategyKind::kOrientation) {
+            config.strategy != StrategyType::kOrientation) {
           next[i] = loop.perturb(t, i, p[i]);
         } else {
           next[i] = loop.admissible_move(p[i], control_velocity(c, loop.control()));

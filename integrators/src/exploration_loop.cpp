@@ -25,12 +25,12 @@ ExplorationLoop::ExplorationLoop(const RunConfig& config, const MapIndices& indi
     : config_(config),
       indices_(indices),
       observer_(std::move(observer)),
-      strategy_(make_strategy(strategy_type(config.strategy), strategy_parameters(config))),
+      strategy_(make_strategy(config.strategy, strategy_parameters(config))),
       control_(control_settings(config)),
       explored_(indices.map()),
       rng_(config.seed) {
   if (config.separatrix.stall_escape == StallEscape::kNearestFrontier &&
-      !is_coverage(config.strategy) && config.strategy != StrategyKind::kMinDist) {
+      !is_coverage(config.strategy) && config.strategy != StrategyType::kMinDist) {
     escape_strategy_ = make_strategy(StrategyType::kMinDist, strategy_parameters(config));
     escape_control_ = control_;
     // MinDist in continuous time slides along walls (control_settings): so does its escape.
@@ -124,7 +124,7 @@ void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
   // The orientation strategy follows its local maximum from the current heading
   // (Remark 4.17): the heading is part of the loop's state, updated at mapping updates.
   // With the unicycle the heading is the robot's δ_i, integrated with the positions.
-  if (config_.strategy == StrategyKind::kOrientation &&
+  if (config_.strategy == StrategyType::kOrientation &&
       config_.dynamics != DynamicsKind::kUnicycle) {
     const WorldView view(*snapshot_, positions, headings_);
     for (std::size_t i = 0; i < n; ++i) headings_[i] = strategy_->command(view, i).heading;
@@ -176,12 +176,12 @@ std::vector<std::size_t> ExplorationLoop::stall_kick(double t) {
 }
 
 double ExplorationLoop::stall_radius() const {
-  const double dt = config_.time == TimeMode::kDiscrete ? 1.0 : config_.solver.max_step;
+  const double dt = config_.time == TimeMode::kDiscrete ? 1.0 : config_.solver.cvode.max_step;
   return std::max(0.5 * config_.integration_range, 2.0 * control_.speed_bound() * dt);
 }
 
 double ExplorationLoop::stall_window() const {
-  const double dt = config_.time == TimeMode::kDiscrete ? 1.0 : config_.solver.max_step;
+  const double dt = config_.time == TimeMode::kDiscrete ? 1.0 : config_.solver.cvode.max_step;
   return std::max(10.0 * stall_radius() / control_.speed_bound(), 20.0 * dt);
 }
 

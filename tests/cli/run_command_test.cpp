@@ -145,5 +145,56 @@ TEST(CliRun, BadConfigIsExitTwoNamingTheKey) {
   EXPECT_NE(p.err.find("start[0]"), std::string::npos) << p.err;
 }
 
+// Every field of the config list (run_config_fields.h) is a flag: `--` + its key with `_` →
+// `-`, nested keys with their group (`--solver.max-step`). A flag overrides the file, goes
+// through the same reader (types, limits), and the --robots / --start rule holds.
+TEST(CliRun, EveryConfigFieldIsAFlag) {
+  const auto dir = scratch("flags");
+  const auto cfg = dir / "run.json";
+  std::ofstream(cfg) << R"({"map": "maps/library/convex_15x10.json", "time": "discrete",
+                           "t_max": 5, "robots": 3, "solver": {"max_step": 0.4}})";
+  const std::string trace = (dir / "trace.json").string();
+  const CliResult r = run_cli(
+      "run --config " + cfg.string() + " --start 2,2 --solver.max-step 0.25 "
+      "--separatrix.stall-escape none --quadrature.max-evaluations 5000 "
+      "--heading-search global --unicycle.turn-rate-gain 3 --target-fraction 0.5 --out " +
+      trace);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json c = nlohmann::json::parse(slurp(trace))["config"];
+  EXPECT_EQ(c["solver"]["max_step"], 0.25);
+  EXPECT_EQ(c["separatrix"]["stall_escape"], "none");
+  EXPECT_EQ(c["quadrature"]["max_evaluations"], 5000);
+  EXPECT_EQ(c["heading_search"], "global");
+  EXPECT_EQ(c["unicycle"]["turn_rate_gain"], 3.0);
+  EXPECT_EQ(c["target_fraction"], 0.5);
+  EXPECT_TRUE(c["robots"].is_null());  // --start without --robots drops the file's count
+  ASSERT_EQ(c["start"].size(), 1u);
+  // The help lists them.
+  const CliResult help = run_cli("run --help");
+  for (const char* flag : {"--sensing-range", "--solver.min-step", "--separatrix.perturbation",
+                           "--double-integrator.max-acceleration", "--density", "-N"}) {
+    EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
+  }
+}
+
+TEST(CliRun, BadFlagValuesAreExitTwoNamingTheFlag) {
+  const CliResult n = run_cli(kShortRun + "--sigma two");
+  EXPECT_EQ(n.exit_code, 2);
+  EXPECT_NE(n.err.find("command line: --sigma: must be a finite number, got 'two'"),
+            std::string::npos) << n.err;
+  const CliResult i = run_cli(kShortRun + "--robots 2.5");
+  EXPECT_EQ(i.exit_code, 2);
+  EXPECT_NE(i.err.find("--robots: must be an integer"), std::string::npos) << i.err;
+  const CliResult c = run_cli(kShortRun + "--separatrix.stall-escape sometimes");
+  EXPECT_EQ(c.exit_code, 2);
+  EXPECT_NE(c.err.find("separatrix.stall_escape: unknown value \"sometimes\"; allowed: "
+                       "nearest-frontier, none"),
+            std::string::npos) << c.err;
+  const CliResult l = run_cli(kShortRun + "--solver.max-step 1e30");
+  EXPECT_EQ(l.exit_code, 2);
+  EXPECT_NE(l.err.find("command line: solver.max_step: must be a finite number of magnitude"),
+            std::string::npos) << l.err;
+}
+
 }  // namespace
 }  // namespace dcv::test

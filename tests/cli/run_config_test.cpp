@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "dcv/maps/input_error.h"
@@ -26,7 +28,7 @@ std::string error_of(const std::string& text, bool also_validate = false) {
 
 TEST(RunConfigJson, DefaultsAreTheThesisParameters) {
   const RunConfig c = parse(R"({"map": "maps/library/four_rooms_15x10.json"})");
-  EXPECT_EQ(c.strategy, StrategyKind::kCentroidal);
+  EXPECT_EQ(c.strategy, StrategyType::kCentroidal);
   EXPECT_EQ(c.time, TimeMode::kContinuous);
   EXPECT_DOUBLE_EQ(c.sensing_range, 2.0);       // section 5.3
   EXPECT_DOUBLE_EQ(c.integration_range, 0.5);
@@ -41,14 +43,14 @@ TEST(RunConfigJson, ReadsEveryKindOfField) {
   const RunConfig c = parse(R"({"map": "m.json", "strategy": "mindist", "time": "discrete",
       "dynamics": "unicycle", "start": [[1, 2], [3, 4.5]], "seed": 42, "sigma": 1.5,
       "solver": {"max_step": 0.25}, "separatrix": {"perturbation": 0.1}})");
-  EXPECT_EQ(c.strategy, StrategyKind::kMinDist);
+  EXPECT_EQ(c.strategy, StrategyType::kMinDist);
   EXPECT_EQ(c.time, TimeMode::kDiscrete);
   EXPECT_EQ(c.dynamics, DynamicsKind::kUnicycle);
   ASSERT_EQ(c.start.size(), 2u);
   EXPECT_DOUBLE_EQ(c.start[1].y, 4.5);
   EXPECT_EQ(c.seed, 42u);
   EXPECT_DOUBLE_EQ(c.sigma, 1.5);
-  EXPECT_DOUBLE_EQ(c.solver.max_step, 0.25);
+  EXPECT_DOUBLE_EQ(c.solver.cvode.max_step, 0.25);
   EXPECT_DOUBLE_EQ(c.separatrix.perturbation, 0.1);
 }
 
@@ -141,6 +143,45 @@ TEST(RunConfigText, GoesThroughTheSharedJsonReader) {
   EXPECT_EQ(error("{\"solver\": " + std::string(100000, '[')), "c.json: JSON nested deeper than 64 levels (line 1, column 75)");
   EXPECT_EQ(error("[1]"), "c.json: (top level): must be a JSON object");
   EXPECT_EQ(parse_config_text(R"({"sigma": 1.5})", "c.json").sigma, 1.5);
+}
+
+// docs/run-config.md documents every key the config has (the writer visits every field of
+// run_config_fields.h): a field added to the list without its row fails here.
+TEST(RunConfigJson, DocsListEveryKey) {
+  std::ifstream in(std::string(DCV_SOURCE_DIR) + "/docs/run-config.md");
+  ASSERT_TRUE(in);
+  std::stringstream doc;
+  doc << in.rdbuf();
+  const nlohmann::ordered_json j = config_to_json(RunConfig{});
+  int keys = 0;
+  for (const auto& [key, value] : j.items()) {
+    if (value.is_object()) {
+      for (const auto& [inner, unused] : value.items()) {
+        ++keys;
+        EXPECT_NE(doc.str().find("`" + key + "." + inner + "`"), std::string::npos)
+            << key << "." << inner;
+      }
+    } else {
+      ++keys;
+      EXPECT_NE(doc.str().find("`" + key + "`"), std::string::npos) << key;
+    }
+  }
+  EXPECT_EQ(keys, 38);
+}
+
+TEST(RunConfigJson, GroupsMustBeObjectsAndChoicesListTheirNames) {
+  EXPECT_EQ(error_of(R"({"solver": 3})"), "run.json: solver: must be a JSON object");
+  EXPECT_EQ(error_of(R"({"density": "uniform"})"),
+            "run.json: density: unknown value \"uniform\"; allowed: gaussian, negative-distance");
+  const RunConfig c = parse(R"({"density": "negative-distance", "heading_search": "global",
+      "quadrature": {"relative_tolerance": 1e-3}, "separatrix": {"stall_escape": "none"}})");
+  EXPECT_EQ(c.density, FrontierDensityKind::kNegativeDistance);
+  EXPECT_EQ(c.heading_search, HeadingSearchMode::kGlobal);
+  EXPECT_DOUBLE_EQ(c.quadrature.relative, 1e-3);
+  EXPECT_DOUBLE_EQ(c.quadrature.absolute, 1e-12);  // the run config's default, not the engine's
+  EXPECT_EQ(c.separatrix.stall_escape, StallEscape::kNone);
+  EXPECT_EQ(error_of(R"({"map": "m.json", "strategy": "mindist", "quadrature": {"max_evaluations": 999}})", true),
+            "run.json: quadrature.max_evaluations: must be an integer >= 1000");
 }
 
 }  // namespace

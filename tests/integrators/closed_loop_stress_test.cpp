@@ -70,8 +70,8 @@ struct StressCase {
 
 void stress_runs(const PolygonMap& map, const StressCase& k) {
   const MapIndices indices(map);
-  for (const StrategyKind strategy :
-       {StrategyKind::kCentroidal, StrategyKind::kMinDist, StrategyKind::kOrientation}) {
+  for (const StrategyType strategy :
+       {StrategyType::kCentroidal, StrategyType::kMinDist, StrategyType::kOrientation}) {
     for (int seed = 1; seed <= seeds_per_case(); ++seed) {
       RunConfig c = base_config(map.name);
       c.strategy = strategy;

@@ -155,18 +155,18 @@ TEST(RobotDynamics, MinDistAndOrientationSlideAlongWallsInContinuousTimeOnly) {
   RunConfig c;
   c.integration_range = 0.3;
   c.epsilon = 0.1;
-  const auto slide_distance = [&](StrategyKind s, TimeMode t) {
+  const auto slide_distance = [&](StrategyType s, TimeMode t) {
     c.strategy = s;
     c.time = t;
     return control_settings(c).wall_slide_distance;
   };
-  EXPECT_EQ(slide_distance(StrategyKind::kMinDist, TimeMode::kContinuous), 0.3);
-  EXPECT_EQ(slide_distance(StrategyKind::kOrientation, TimeMode::kContinuous), 0.3);
-  EXPECT_EQ(slide_distance(StrategyKind::kCentroidal, TimeMode::kContinuous), 0.0);
-  EXPECT_EQ(slide_distance(StrategyKind::kMinDist, TimeMode::kDiscrete), 0.0);
+  EXPECT_EQ(slide_distance(StrategyType::kMinDist, TimeMode::kContinuous), 0.3);
+  EXPECT_EQ(slide_distance(StrategyType::kOrientation, TimeMode::kContinuous), 0.3);
+  EXPECT_EQ(slide_distance(StrategyType::kCentroidal, TimeMode::kContinuous), 0.0);
+  EXPECT_EQ(slide_distance(StrategyType::kMinDist, TimeMode::kDiscrete), 0.0);
 
   const ContractedVisibility room(library_map("convex_15x10"));
-  c.strategy = StrategyKind::kMinDist;
+  c.strategy = StrategyType::kMinDist;
   c.time = TimeMode::kContinuous;
   const ControlSettings control = control_settings(c);
   const double a = 6.0 * std::numbers::pi / 180.0;

@@ -58,7 +58,7 @@ TEST(Exploration, ContinuousCentroidalShortHorizon) {
   EXPECT_GT(r.trace.samples.back().explored_fraction, r.trace.samples.front().explored_fraction);
 }
 
-class FourRoomsEachStrategy : public ::testing::TestWithParam<StrategyKind> {};
+class FourRoomsEachStrategy : public ::testing::TestWithParam<StrategyType> {};
 
 TEST_P(FourRoomsEachStrategy, ThreeRobotsDiscreteProgressAndInvariants) {
   const MapIndices indices(library_map("four_rooms_15x10"));
@@ -78,8 +78,8 @@ TEST_P(FourRoomsEachStrategy, ThreeRobotsDiscreteProgressAndInvariants) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, FourRoomsEachStrategy,
-                         ::testing::Values(StrategyKind::kCentroidal, StrategyKind::kOrientation,
-                                           StrategyKind::kMinDist),
+                         ::testing::Values(StrategyType::kCentroidal, StrategyType::kOrientation,
+                                           StrategyType::kMinDist),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 // Fig. 4.12: r̄ above r̄_max = d_pass/2 = 0.3 m deadlocks in front of the passage, below it

@@ -14,7 +14,7 @@ namespace {
 
 /// The sweep configuration: 3 random robots, r = 2, r̄ = 0.5, σ = 2, v = 0.2,
 /// discrete time, t_max = 1000 (the CLI's defaults otherwise).
-RunConfig sweep_config(const std::string& map, StrategyKind strategy, std::uint64_t seed) {
+RunConfig sweep_config(const std::string& map, StrategyType strategy, std::uint64_t seed) {
   RunConfig c;
   c.map = map;
   c.strategy = strategy;
@@ -38,7 +38,7 @@ void expect_explored(const ExplorationResult& r, const MapIndices& indices, doub
 
 struct LibraryCase {
   std::string map;
-  StrategyKind strategy;
+  StrategyType strategy;
   std::uint64_t seed;
 };
 
@@ -56,9 +56,9 @@ TEST_P(FormerSolverFailures, Explore) {
 
 INSTANTIATE_TEST_SUITE_P(
     Library, FormerSolverFailures,
-    ::testing::Values(LibraryCase{"convex_15x10", StrategyKind::kMinDist, 5},
-                      LibraryCase{"convex_15x10", StrategyKind::kMinDist, 9},
-                      LibraryCase{"four_rooms_15x10", StrategyKind::kCentroidal, 18}),
+    ::testing::Values(LibraryCase{"convex_15x10", StrategyType::kMinDist, 5},
+                      LibraryCase{"convex_15x10", StrategyType::kMinDist, 9},
+                      LibraryCase{"four_rooms_15x10", StrategyType::kCentroidal, 18}),
     [](const auto& info) {
       return info.param.map + "_" + std::string(to_string(info.param.strategy)) + "_seed" +
              std::to_string(info.param.seed);
@@ -69,7 +69,7 @@ INSTANTIATE_TEST_SUITE_P(
 // here, so the run must explore; the perturbation before a stall moves the robot off the tip.
 TEST(RealMaps, FourRoomsOrientationSeed2ContinuousExplores) {
   const MapIndices indices(library_map("four_rooms_15x10"));
-  RunConfig c = sweep_config("four_rooms_15x10", StrategyKind::kOrientation, 2);
+  RunConfig c = sweep_config("four_rooms_15x10", StrategyType::kOrientation, 2);
   c.time = TimeMode::kContinuous;
   c.theta = 0.5;
   c.t_max = 2000;
@@ -83,7 +83,7 @@ const PolygonMap& tb3_sandbox() {
   return map;
 }
 
-class TurtleBotDiscrete : public ::testing::TestWithParam<StrategyKind> {};
+class TurtleBotDiscrete : public ::testing::TestWithParam<StrategyType> {};
 
 // The real-map configuration: 3 robots, r = 2, r̄ = 0.3, ε = 0.1, σ = 2, v = 0.2. Before:
 // every strategy ended solver_failure or stalled (robots pressed against the pillars).
@@ -95,7 +95,7 @@ TEST_P(TurtleBotDiscrete, ExploresWithoutFailure) {
   const ExplorationResult r = run(c, indices);
   EXPECT_TRUE(r.explored.is_valid()) << r.explored.validity_diagnostic();
   expect_invariants(r.trace, indices, c.epsilon);
-  if (GetParam() == StrategyKind::kCentroidal) {
+  if (GetParam() == StrategyType::kCentroidal) {
     // A finding, not a defect: condition (4.30) fails on this map (r̄_max < 0: the grid's
     // 0.1 m gaps are narrower than 2ε) and the normalised discrete law settles into a
     // 2-cycle at a local equilibrium of H with frontier left (a crevice near a wall, the
@@ -113,7 +113,7 @@ TEST_P(TurtleBotDiscrete, ExploresWithoutFailure) {
 // wall (wall_sliding_velocity) explores the map (t100 = 36.4 s).
 TEST(RealMaps, TurtleBotOrientationContinuousSlidesAlongWallsAndExplores) {
   const MapIndices indices(tb3_sandbox());
-  RunConfig c = sweep_config("tb3_sandbox", StrategyKind::kOrientation, 1);
+  RunConfig c = sweep_config("tb3_sandbox", StrategyType::kOrientation, 1);
   c.time = TimeMode::kContinuous;
   c.integration_range = 0.3;
   c.epsilon = 0.1;
@@ -126,7 +126,7 @@ TEST(RealMaps, TurtleBotOrientationContinuousSlidesAlongWallsAndExplores) {
 // disk around a robot in Q_ε never meets a wall, and the run explores (discrete: t100 = 74).
 TEST(RealMaps, TurtleBotCentroidalWithIntegrationRangeWithinEpsilonExplores) {
   const MapIndices indices(tb3_sandbox());
-  RunConfig c = sweep_config("tb3_sandbox", StrategyKind::kCentroidal, 1);
+  RunConfig c = sweep_config("tb3_sandbox", StrategyType::kCentroidal, 1);
   c.integration_range = 0.1;
   c.epsilon = 0.1;
   expect_explored(run(c, indices), indices, c.epsilon);
@@ -148,7 +148,7 @@ PolygonMap depot_crop(double min_width) {
 // in one connected part of Q_ε (docs/map-format.md), and MinDist and orientation explore.
 // (The window was cut with: rows 20–219, columns 250–359 of depot.pgm, border occupied.)
 TEST(RealMaps, DepotWindowExploresWithEpsilonOnceImportedWithMinWidth) {
-  RunConfig c = sweep_config("depot_crop", StrategyKind::kMinDist, 1);
+  RunConfig c = sweep_config("depot_crop", StrategyType::kMinDist, 1);
   c.integration_range = 0.1;
   c.epsilon = 0.1;
   {
@@ -160,7 +160,7 @@ TEST(RealMaps, DepotWindowExploresWithEpsilonOnceImportedWithMinWidth) {
     EXPECT_LT(r.explored.explored_fraction(), 0.9);
   }
   const MapIndices opened(depot_crop(0.25));
-  for (const StrategyKind s : {StrategyKind::kMinDist, StrategyKind::kOrientation}) {
+  for (const StrategyType s : {StrategyType::kMinDist, StrategyType::kOrientation}) {
     SCOPED_TRACE(std::string(to_string(s)));
     c.strategy = s;
     expect_explored(run(c, opened), opened, c.epsilon);
@@ -168,8 +168,8 @@ TEST(RealMaps, DepotWindowExploresWithEpsilonOnceImportedWithMinWidth) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, TurtleBotDiscrete,
-                         ::testing::Values(StrategyKind::kCentroidal, StrategyKind::kMinDist,
-                                           StrategyKind::kOrientation),
+                         ::testing::Values(StrategyType::kCentroidal, StrategyType::kMinDist,
+                                           StrategyType::kOrientation),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 }  // namespace

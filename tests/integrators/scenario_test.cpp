@@ -80,7 +80,7 @@ TEST(Scenario, SingleRobotExploresOneObstacleRoomDiscrete) {
   EXPECT_TRUE(r.explored.is_valid()) << r.explored.validity_diagnostic();
 }
 
-class FourRoomsContinuousEachStrategy : public ::testing::TestWithParam<StrategyKind> {};
+class FourRoomsContinuousEachStrategy : public ::testing::TestWithParam<StrategyType> {};
 
 // Three robots from the map's starts, 5 s of continuous time: no outcome yet (kTMax), the
 // invariants, progress, a working solver, and the normalised law's speed v: each robot's
@@ -119,8 +119,8 @@ TEST_P(FourRoomsContinuousEachStrategy, ThreeRobotsShortHorizon) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, FourRoomsContinuousEachStrategy,
-                         ::testing::Values(StrategyKind::kCentroidal, StrategyKind::kOrientation,
-                                           StrategyKind::kMinDist),
+                         ::testing::Values(StrategyType::kCentroidal, StrategyType::kOrientation,
+                                           StrategyType::kMinDist),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 // Static coverage H_cover (3.14) with the single integrator u = k(m_φ − p) (3.13), φ ≡ 1, in
@@ -136,7 +136,7 @@ TEST(Scenario, CoverageCoverReachesCentroidalVoronoiConfiguration) {
   const MapIndices indices(library_map("convex_15x10"));
   RunConfig c = base_config("convex_15x10");
   c.time = TimeMode::kContinuous;
-  c.strategy = StrategyKind::kCoverageCover;
+  c.strategy = StrategyType::kCoverageCover;
   c.dynamics = DynamicsKind::kSingleIntegrator;
   c.start = {{2.0, 2.0}, {4.0, 3.0}, {3.0, 6.0}, {6.0, 5.0}};
   c.t_max = 75;

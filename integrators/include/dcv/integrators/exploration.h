@@ -23,9 +23,8 @@
 
 namespace dcv {
 
-/// The engine's strategy type and parameters for a run config (r̄, ε, σ, θ, density,
-/// heading search; the integration domain is chosen automatically, eq. 4.1 vs 4.22).
-StrategyType strategy_type(StrategyKind kind);
+/// The engine's strategy parameters for a run config (r̄, ε, σ, θ, density, heading search,
+/// quadrature; the integration domain is chosen automatically, eq. 4.1 vs 4.22).
 StrategyParameters strategy_parameters(const RunConfig& config);
 
 /// How a Command becomes ṗ_i (the dynamics block of Fig. 4.8).

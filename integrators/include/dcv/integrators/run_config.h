@@ -1,27 +1,22 @@
 #pragma once
 /// \file
 /// A run, fully described (ARCHITECTURE.md "Configuration and traces"): a plain struct with
-/// the defaults of the thesis's chapter 5 (section 5.3), serialised in one place
-/// (cli/run_config_json.cpp) that rejects unknown keys and impossible values.
+/// the defaults of the thesis's chapter 5 (section 5.3), written in the engine's vocabulary
+/// (StrategyType, FrontierDensityKind, HeadingSearchMode, QuadratureTolerance) and the
+/// integrator's (CvodeOptions). Its fields are listed once, in run_config_fields.h, which
+/// drives the JSON reader and writer, the flags of `discoverage run` and validate().
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "dcv/engine/strategies/strategy_parameters.h"
+#include "dcv/integrators/cvode_integrator.h"
 #include "dcv/integrators/robot_dynamics.h"
 #include "dcv/maps/vec2.h"
 
 namespace dcv {
-
-enum class StrategyKind {
-  kCentroidal,      ///< centroidal search-based DisCoverage (4.1)/(4.22), gradient (4.7)/(4.23)
-  kOrientation,     ///< orientation-based DisCoverage (4.39)/(4.49), heading law (4.44)
-  kMinDist,         ///< nearest frontier point along e(p, q*) (section 5.2.1)
-  kCoverageCover,   ///< static coverage H_cover (3.14), gradient (3.16)
-  kCoverageArea,    ///< H_area (3.18), gradient (3.19)
-  kCoverageLimited, ///< H_lim (3.21), gradient (3.22)
-};
 
 enum class DynamicsKind {
   kNormalised,        ///< constant speed v toward the target (section 5.2); default
@@ -32,42 +27,26 @@ enum class DynamicsKind {
 
 enum class TimeMode { kContinuous, kDiscrete };
 
-enum class DensityKind {
-  kGaussian,          ///< (4.5): exp(−d_g²/2σ²) in explored space, 1 outside
-  kNegativeDistance,  ///< (4.6): −d_g in explored space
+/// What a run does when the stall criterion still holds after the rounds of stall
+/// perturbations (docs/time-integration.md, "Stall escape").
+enum class StallEscape {
+  kNone,             ///< the run ends `stalled` (the thesis's loop; deadlocks of Fig. 4.12a/4.13a)
+  kNearestFrontier,  ///< robots with frontier left follow MinDist (5.2.1) until new area is sensed
 };
 
-enum class HeadingSearch { kLocal, kGlobal };  ///< Remark 4.17 / Fig. 4.24, or global max
-
-/// CVODE's tolerances on the positions (m) and headings (rad). The defaults bound the local
-/// error per step by 1e-4 relative + 10 µm, far below the other approximations of a run
-/// (the explored set frozen between mapping updates, sensing every `mapping_spacing`); the
-/// solver restarts after every mapping update, so tighter values mostly buy tiny first-order
-/// steps (docs/time-integration.md).
+/// The continuous run's solver: CVODE's tolerances on the positions (m) and headings (rad)
+/// and its largest step, and the loop's own step rules. The defaults bound the local error
+/// per step by 1e-4 relative + 10 µm, far below the other approximations of a run (the
+/// explored set frozen between mapping updates, sensing every `mapping_spacing`); the solver
+/// restarts after every mapping update, so tighter values mostly buy tiny first-order steps
+/// (docs/time-integration.md). Each segment starts with a step of cvode.max_step.
 struct SolverConfig {
-  double relative_tolerance = 1e-4;
-  double absolute_tolerance = 1e-5;
-  double max_step = 0.5;             ///< s; bounds the path between mapping updates
+  CvodeOptions cvode{.relative_tolerance = 1e-4, .absolute_tolerance = 1e-5, .max_step = 0.5};
   double mapping_spacing = 0.05;     ///< m; sensing samples along a step's path
   /// s; below this CVODE step length the run takes explicit Euler steps of this length
   /// (a discontinuous right-hand side: sliding modes, chattering at deadlocks). Euler's local
   /// error ½h²·v·|δ̇| is ~1e-5 m at v = 0.2 m/s and a turn rate of 1 rad/s.
   double min_step = 1e-2;
-};
-
-/// Tolerance of the adaptive cubature of A_φ, m_φ, H over the integration domain (3.14),
-/// (4.22): the main cost lever of one right-hand-side evaluation (docs/integration.md).
-struct QuadratureConfig {
-  double relative_tolerance = 1e-4;
-  double absolute_tolerance = 1e-12;
-  int max_evaluations = 200000;      ///< per integral; beyond it the estimate is returned
-};
-
-/// What a run does when the stall criterion still holds after the rounds of stall
-/// perturbations (docs/time-integration.md, "Stall escape").
-enum class StallEscape {
-  kNone,             ///< the run ends `stalled` (the thesis's simulator; deadlocks of Fig. 4.12a/4.13a)
-  kNearestFrontier,  ///< robots with frontier left follow MinDist (5.2.1) until new area is sensed
 };
 
 struct SeparatrixConfig {
@@ -80,11 +59,11 @@ struct SeparatrixConfig {
 
 struct RunConfig {
   std::string map;                      ///< path of the map file
-  StrategyKind strategy = StrategyKind::kCentroidal;
+  StrategyType strategy = StrategyType::kCentroidal;  ///< any but kFallback
   DynamicsKind dynamics = DynamicsKind::kNormalised;
   TimeMode time = TimeMode::kContinuous;
-  DensityKind density = DensityKind::kGaussian;
-  HeadingSearch heading_search = HeadingSearch::kLocal;
+  FrontierDensityKind density = FrontierDensityKind::kGaussian;
+  HeadingSearchMode heading_search = HeadingSearchMode::kLocal;
 
   std::optional<int> robots;            ///< N; with no `start`, random starts uniform in Q_ε
   std::vector<Vec2> start;              ///< explicit start positions (else the map's, else random)
@@ -104,7 +83,9 @@ struct RunConfig {
   double target_fraction = 1.0 - 1e-6;  ///< explored when |S|/|Q| ≥ this
   double sample_spacing = 1.0;          ///< s between trace samples
   SolverConfig solver;
-  QuadratureConfig quadrature;
+  /// Tolerance of the adaptive cubature of A_φ, m_φ, H over the integration domain (3.14),
+  /// (4.22): the main cost lever of one right-hand-side evaluation (docs/integration.md).
+  QuadratureTolerance quadrature{.absolute = 1e-12, .relative = 1e-4, .max_evaluations = 200000};
   SeparatrixConfig separatrix;
   UnicycleGains unicycle;                   ///< k_ω, ω_max of the unicycle (robot_dynamics.h)
   DoubleIntegratorGains double_integrator;  ///< k_d, a_max of the PD law (robot_dynamics.h)
@@ -113,30 +94,16 @@ struct RunConfig {
   std::string svg;                      ///< picture file (empty: none)
 };
 
-/// The static coverage strategies of section 3.1: no exploration goal; their equilibrium (a
-/// centroidal Voronoi configuration) is the result, so they never stall and are never
-/// perturbed at a separatrix.
-constexpr bool is_coverage(StrategyKind s) {
-  return s == StrategyKind::kCoverageCover || s == StrategyKind::kCoverageArea ||
-         s == StrategyKind::kCoverageLimited;
-}
-
-/// Stable names used in configs, flags and traces.
-const char* to_string(StrategyKind);
+/// Stable names used in configs, flags and traces (run_config_fields.h lists them).
+const char* to_string(StrategyType);
 const char* to_string(DynamicsKind);
 const char* to_string(TimeMode);
-const char* to_string(DensityKind);
-const char* to_string(HeadingSearch);
+const char* to_string(FrontierDensityKind);
+const char* to_string(HeadingSearchMode);
 const char* to_string(StallEscape);
-/// Inverse of to_string; empty if `name` is not one of them.
-std::optional<StrategyKind> strategy_from_string(const std::string& name);
-std::optional<DynamicsKind> dynamics_from_string(const std::string& name);
-std::optional<TimeMode> time_mode_from_string(const std::string& name);
-std::optional<DensityKind> density_from_string(const std::string& name);
-std::optional<HeadingSearch> heading_search_from_string(const std::string& name);
-std::optional<StallEscape> stall_escape_from_string(const std::string& name);
 
-/// Checks every value (σ > 0, ranges > 0, ε ≥ 0, N ≥ 1, tolerances > 0, ...). Throws
+/// Checks every value (σ > 0, ranges > 0, ε ≥ 0, N ≥ 1, tolerances > 0, ...: the lower
+/// bounds of run_config_fields.h) and the relations between fields. Throws
 /// InputError(where, field, fault) naming the first impossible field.
 void validate(const RunConfig& config, const std::string& where);
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dcv/engine/strategies/strategy.h"
+#include "dcv/integrators/cvode_integrator.h"
 #include "dcv/maps/vec2.h"
 
 namespace dcv {
@@ -55,11 +56,9 @@ struct TraceEvent {
 /// The explored fractions whose first-passage times are recorded.
 inline constexpr std::array<double, 4> kMilestoneFractions{0.9, 0.95, 0.98, 1.0};
 
-struct SolverSummary {
-  long steps = 0;                ///< CVODE internal steps, or iterations in discrete time
-  long rhs_evaluations = 0;
-  long event_evaluations = 0;
-  long reinitialisations = 0;
+/// The run's counters: CVODE's (SolverStatistics; in discrete time `steps` and
+/// `rhs_evaluations` count iterations) and the loop's own.
+struct SolverSummary : SolverStatistics {
   long mapping_updates = 0;      ///< sensed polygons added to the explored set
   long separatrix_perturbations = 0;
   long fallback_switches = 0;

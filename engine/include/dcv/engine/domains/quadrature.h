@@ -22,19 +22,11 @@
 #include <vector>
 
 #include "dcv/engine/domains/density.h"
+#include "dcv/engine/domains/quadrature_tolerance.h"
 #include "dcv/engine/domains/star_domain.h"
 #include "dcv/maps/vec2.h"
 
 namespace dcv {
-
-/// Requested accuracy. Integration stops when the estimated error is ≤
-/// max(absolute, relative·|mass|) (for line integrals: ·|value|) or when max_evaluations calls
-/// of the integrand would be exceeded (then converged = false).
-struct QuadratureTolerance {
-  double absolute = 1e-12;
-  double relative = 1e-6;
-  int max_evaluations = 200000;
-};
 
 struct WeightedMoments {
   double mass = 0.0;          ///< A_φ(D)
