@@ -13,7 +13,8 @@
 #include "dcv/engine/explored/explored_set.h"
 #include "dcv/engine/strategies/strategy_factory.h"
 #include "dcv/engine/strategies/world_snapshot.h"
-#include "dcv/integrators/exploration.h"
+#include "dcv/integrators/closed_loop_model.h"
+#include "dcv/integrators/run_exploration.h"
 #include "dcv/maps/map_io.h"
 
 namespace dcv {

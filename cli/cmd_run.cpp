@@ -23,7 +23,7 @@
 #include "commands.h"
 #include "dcv/engine/explored/explored_set.h"
 #include "dcv/engine/geodesic/voronoi.h"
-#include "dcv/integrators/exploration.h"
+#include "dcv/integrators/run_exploration.h"
 #include "dcv/integrators/run_config_fields.h"
 #include "dcv/maps/input_error.h"
 #include "run_config_json.h"

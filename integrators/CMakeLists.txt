@@ -2,9 +2,11 @@ add_library(dcv_integrators
   src/cvode_integrator.cpp
   src/run_config.cpp
   src/trace.cpp
+  src/control_settings.cpp
+  src/ode_state.cpp
   src/closed_loop_model.cpp
   src/robot_dynamics.cpp
-  src/random_starts.cpp
+  src/start_positions.cpp
   src/admissible_move.cpp
   src/exploration_loop.cpp
   src/discrete_run.cpp

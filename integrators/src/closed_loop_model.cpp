@@ -1,130 +1,13 @@
 // The closed-loop model ẋ = F(x; S) of Fig. 4.8 for a frozen snapshot (Assumption 4.1).
-#include <algorithm>
+#include "dcv/integrators/closed_loop_model.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "dcv/engine/strategies/control_law.h"
-#include "dcv/integrators/exploration.h"
-#include "dcv/maps/angles.h"
+#include "dcv/integrators/start_positions.h"
 
 namespace dcv {
-
-StrategyParameters strategy_parameters(const RunConfig& c) {
-  StrategyParameters p;
-  p.integration_range = c.integration_range;
-  p.epsilon = c.epsilon;
-  p.quadrature = c.quadrature;
-  p.sigma = c.sigma;
-  p.theta = c.theta;
-  p.density = c.density;
-  p.heading_search = c.heading_search;
-  return p;
-}
-
-double ControlSettings::speed_bound() const {
-  return dynamics == DynamicsKind::kSingleIntegrator ? max_speed : speed;
-}
-
-ControlSettings control_settings(const RunConfig& c) {
-  ControlSettings s{c.dynamics,  c.speed,     c.gain, c.max_speed, c.unicycle,
-                    c.double_integrator, c.epsilon};
-  // The two constant-speed heading laws slide along walls in continuous time: orientation
-  // (4.44) and MinDist (3.27), whose heading at the first waypoint of the geodesic path
-  // points into the wall when that waypoint is a corner or a frontier end on the wall.
-  // The slide distance is r̄ for both (docs/strategies.md).
-  if ((c.strategy == StrategyType::kOrientation || c.strategy == StrategyType::kMinDist) &&
-      c.time == TimeMode::kContinuous) {
-    s.wall_slide_distance = c.integration_range;
-  }
-  return s;
-}
-
-Vec2 reference_velocity(const Command& command, Vec2 p, const ControlSettings& control,
-                        const ContractedVisibility& walls, const WallClearance* wall) {
-  const bool state_carrying = control.dynamics == DynamicsKind::kUnicycle ||
-                              control.dynamics == DynamicsKind::kDoubleIntegrator;
-  const Vec2 v = state_carrying ? normalised_velocity(command, control.speed)
-                                : control_velocity(command, control);
-  if (control.wall_slide_distance > 0.0 && command.mode == RobotMode::kExplore) {
-    return wall_sliding_velocity(v, wall ? *wall : wall_clearance(walls, p, control.epsilon),
-                                 control.wall_slide_distance);
-  }
-  return v;
-}
-
-Vec2 control_velocity(const Command& command, const ControlSettings& control) {
-  switch (control.dynamics) {
-    case DynamicsKind::kNormalised: return normalised_velocity(command, control.speed);
-    case DynamicsKind::kSingleIntegrator:
-      return single_integrator_velocity(command, control.gain, control.max_speed);
-    case DynamicsKind::kUnicycle:
-    case DynamicsKind::kDoubleIntegrator: break;
-  }
-  throw std::invalid_argument(std::string("dynamics ") + to_string(control.dynamics) +
-                              " has state of its own: only the continuous closed loop "
-                              "integrates it");
-}
-
-std::size_t state_stride(DynamicsKind dynamics) {
-  switch (dynamics) {
-    case DynamicsKind::kUnicycle: return 3;
-    case DynamicsKind::kDoubleIntegrator: return 4;
-    case DynamicsKind::kNormalised:
-    case DynamicsKind::kSingleIntegrator: break;
-  }
-  return 2;
-}
-
-std::vector<double> initial_state(DynamicsKind dynamics, const std::vector<Vec2>& positions,
-                                  const std::vector<double>& headings) {
-  const std::size_t stride = state_stride(dynamics);
-  std::vector<double> x(stride * positions.size(), 0.0);
-  set_state_positions(dynamics, positions, x);
-  if (dynamics == DynamicsKind::kUnicycle) {
-    if (headings.size() != positions.size()) {
-      throw std::invalid_argument("initial_state: one heading per robot expected");
-    }
-    for (std::size_t i = 0; i < positions.size(); ++i) x[stride * i + 2] = headings[i];
-  }
-  return x;
-}
-
-std::vector<Vec2> state_positions(DynamicsKind dynamics, std::span<const double> x) {
-  const std::size_t stride = state_stride(dynamics);
-  std::vector<Vec2> p(x.size() / stride);
-  for (std::size_t i = 0; i < p.size(); ++i) p[i] = Vec2{x[stride * i], x[stride * i + 1]};
-  return p;
-}
-
-void set_state_positions(DynamicsKind dynamics, const std::vector<Vec2>& positions,
-                         std::vector<double>& x) {
-  const std::size_t stride = state_stride(dynamics);
-  if (x.size() != stride * positions.size()) {
-    throw std::invalid_argument("set_state_positions: state size does not match");
-  }
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    x[stride * i] = positions[i].x;
-    x[stride * i + 1] = positions[i].y;
-  }
-}
-
-std::vector<double> state_headings(DynamicsKind dynamics, std::span<const double> x) {
-  if (dynamics != DynamicsKind::kUnicycle) return {};
-  std::vector<double> h(x.size() / 3);
-  for (std::size_t i = 0; i < h.size(); ++i) h[i] = wrap_angle(x[3 * i + 2]);
-  return h;
-}
-
-std::vector<double> pack_positions(const std::vector<Vec2>& positions) {
-  std::vector<double> x;
-  x.reserve(2 * positions.size());
-  for (const Vec2& p : positions) {
-    x.push_back(p.x);
-    x.push_back(p.y);
-  }
-  return x;
-}
 
 ClosedLoopModel::ClosedLoopModel(const WorldSnapshot& snapshot, const Strategy& strategy,
                                  ControlSettings control, std::vector<double> headings,

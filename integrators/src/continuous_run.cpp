@@ -128,7 +128,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
                                  const MappingUpdateObserver& observer) {
   detail::ExplorationLoop loop(config, indices, observer);
   const DynamicsKind dynamics = config.dynamics;
-  // State layout: state_stride(dynamics) numbers per robot (exploration.h).
+  // State layout: state_stride(dynamics) numbers per robot (ode_state.h).
   std::vector<double> x =
       initial_state(dynamics, starts, std::vector<double>(starts.size(), 0.0));
   double t = 0.0;

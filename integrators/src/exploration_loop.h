@@ -9,7 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "dcv/integrators/exploration.h"
+#include "dcv/integrators/closed_loop_model.h"
+#include "dcv/integrators/control_settings.h"
+#include "dcv/integrators/run_exploration.h"
 
 namespace dcv::detail {
 

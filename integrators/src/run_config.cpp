@@ -126,6 +126,18 @@ const char* to_string(FrontierDensityKind v) { return name_of(density_names(), v
 const char* to_string(HeadingSearchMode v) { return name_of(heading_search_names(), v); }
 const char* to_string(StallEscape v) { return name_of(stall_escape_names(), v); }
 
+StrategyParameters strategy_parameters(const RunConfig& c) {
+  StrategyParameters p;
+  p.integration_range = c.integration_range;
+  p.epsilon = c.epsilon;
+  p.quadrature = c.quadrature;
+  p.sigma = c.sigma;
+  p.theta = c.theta;
+  p.density = c.density;
+  p.heading_search = c.heading_search;
+  return p;
+}
+
 void check_upper_limit(const FieldSpec& spec, double v, const std::string& where) {
   if (spec.max > 0.0 && !(std::isfinite(v) && std::abs(v) <= spec.max)) {
     throw InputError(where, spec.key,

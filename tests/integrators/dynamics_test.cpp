@@ -10,7 +10,8 @@
 #include <string>
 
 #include "dcv/integrators/cvode_integrator.h"
-#include "dcv/integrators/exploration.h"
+#include "dcv/integrators/closed_loop_model.h"
+#include "dcv/integrators/run_exploration.h"
 #include "dcv/integrators/robot_dynamics.h"
 #include "dcv/maps/angles.h"
 #include "dcv/maps/input_error.h"

@@ -5,7 +5,8 @@
 
 #include <string>
 
-#include "dcv/integrators/exploration.h"
+#include "dcv/integrators/closed_loop_model.h"
+#include "dcv/integrators/run_exploration.h"
 #include "dcv/maps/input_error.h"
 #include "dcv/maps/map_io.h"
 #include "run_test_support.h"

@@ -7,7 +7,8 @@
 
 #include <string>
 
-#include "dcv/integrators/exploration.h"
+#include "dcv/integrators/closed_loop_model.h"
+#include "dcv/integrators/run_exploration.h"
 #include "dcv/maps/map_io.h"
 #include "support/library_maps.h"
 

@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "dcv/integrators/exploration.h"
+#include "dcv/integrators/closed_loop_model.h"
+#include "dcv/integrators/run_exploration.h"
 #include "dcv/maps/map_io.h"
 #include "dcv/maps/ring.h"
 #include "run_test_support.h"

@@ -4,7 +4,7 @@
 /// and the double integrator p̈ = u, each with the control law that makes it track the
 /// reference velocity w_i of the normalised law (section 5.2: ‖w_i‖ = v toward the target,
 /// slower only to reach the centroid in fallback, 5.2.2). Pure functions of one robot's state;
-/// the closed-loop model (exploration.h) assembles them. See docs/time-integration.md.
+/// the closed-loop model (closed_loop_model.h) assembles them. See docs/time-integration.md.
 
 #include "dcv/engine/visibility/contracted_visibility.h"
 #include "dcv/maps/polygon_map.h"

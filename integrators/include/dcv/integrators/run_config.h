@@ -94,6 +94,10 @@ struct RunConfig {
   std::string svg;                      ///< picture file (empty: none)
 };
 
+/// The engine's strategy parameters for a run config (r̄, ε, σ, θ, density, heading search,
+/// quadrature; the integration domain is chosen automatically, eq. 4.1 vs 4.22).
+StrategyParameters strategy_parameters(const RunConfig& config);
+
 /// Stable names used in configs, flags and traces (run_config_fields.h lists them).
 const char* to_string(StrategyType);
 const char* to_string(DynamicsKind);

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "dcv/integrators/exploration.h"
+#include "dcv/integrators/start_positions.h"
 #include "dcv/maps/input_error.h"
 
 namespace dcv {
