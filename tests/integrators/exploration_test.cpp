@@ -83,16 +83,22 @@ INSTANTIATE_TEST_SUITE_P(Strategies, FourRoomsEachStrategy,
                                            StrategyType::kMinDist),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
-// Fig. 4.12: r̄ above r̄_max = d_pass/2 = 0.3 m deadlocks in front of the passage, below it
-// the robot passes and explores the second room.
-TEST(Exploration, NarrowPassageStallsAboveRbarMaxAndCompletesBelow) {
-  const MapIndices indices(library_map("narrow_passage_0.6"));
+/// The narrow passage of Fig. 4.12 in discrete time, r̄ = 0.5 m > r̄_max = 0.3 m.
+RunConfig narrow_passage_config() {
   RunConfig c = base_config("narrow_passage_0.6");
   c.time = TimeMode::kDiscrete;
   c.t_max = 600;
   c.target_fraction = 0.999;
   c.sample_spacing = 20;
   c.integration_range = 0.5;
+  return c;
+}
+
+// Fig. 4.12: r̄ above r̄_max = d_pass/2 = 0.3 m deadlocks in front of the passage, below it
+// the robot passes and explores the second room.
+TEST(Exploration, NarrowPassageStallsAboveRbarMaxAndCompletesBelow) {
+  const MapIndices indices(library_map("narrow_passage_0.6"));
+  RunConfig c = narrow_passage_config();
   c.separatrix.stall_escape = StallEscape::kNone;  // the thesis's loop: the deadlock stays
   const ExplorationResult above = run_discrete(c, indices, indices.map().start);
   EXPECT_EQ(above.trace.status, RunStatus::kStalled) << above.trace.status_message;
@@ -110,12 +116,7 @@ TEST(Exploration, NarrowPassageStallsAboveRbarMaxAndCompletesBelow) {
 // when the law was left and when it was resumed.
 TEST(Exploration, StallEscapeTakesTheNarrowPassageDeadlockThrough) {
   const MapIndices indices(library_map("narrow_passage_0.6"));
-  RunConfig c = base_config("narrow_passage_0.6");
-  c.time = TimeMode::kDiscrete;
-  c.t_max = 600;
-  c.target_fraction = 0.999;
-  c.sample_spacing = 20;
-  c.integration_range = 0.5;
+  RunConfig c = narrow_passage_config();
   ASSERT_EQ(c.separatrix.stall_escape, StallEscape::kNearestFrontier);
   const ExplorationResult r = run_discrete(c, indices, indices.map().start);
   EXPECT_EQ(r.trace.status, RunStatus::kExplored) << r.trace.status_message;
