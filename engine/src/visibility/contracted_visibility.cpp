@@ -5,7 +5,9 @@
 #include "dcv/engine/visibility/contracted_visibility.h"
 
 #include <algorithm>
+#include <ranges>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -104,17 +106,37 @@ ContractedVisibility& ContractedVisibility::operator=(ContractedVisibility&&) no
 Side ContractedVisibility::locate(Vec2 p) const { return impl_->segments.locate(p); }
 
 Vec2 ContractedVisibility::nearest_boundary_point(Vec2 p) const {
+  const auto& all = impl_->segments.segments();
+  // The nearest of a list of edges (increasing index, strict <: the first among equals).
   double best = std::numeric_limits<double>::infinity();
   Vec2 nearest = p;
-  for (const auto& s : impl_->segments.segments()) {
-    const Vec2 q = nearest_on_segment(p, s.a, s.b);
-    const double d = distance(p, q);
-    if (d < best) {
-      best = d;
-      nearest = q;
+  const auto scan = [&](auto&& indices) {
+    for (const std::size_t i : indices) {
+      const Vec2 q = nearest_on_segment(p, all[i].a, all[i].b);
+      const double d = distance(p, q);
+      if (d < best) {
+        best = d;
+        nearest = q;
+      }
     }
+  };
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+    scan(std::views::iota(std::size_t{0}, all.size()));
+    return nearest;
   }
-  return nearest;
+  // Growing box queries of the bucket grid: an edge whose bounding box misses the box of
+  // half-width h around p is farther than h from p, so once the best edge in the box is
+  // within h no edge outside can be as near, and the answer (first among equals included)
+  // is that of a scan of every edge.
+  thread_local std::vector<std::size_t> near;
+  for (double h = impl_->segments.cell_size();; h *= 2.0) {
+    near.clear();
+    impl_->segments.query_box({p.x - h, p.y - h}, {p.x + h, p.y + h}, near);
+    best = std::numeric_limits<double>::infinity();
+    nearest = p;
+    scan(near);
+    if (best <= h || near.size() == all.size()) return nearest;
+  }
 }
 
 double ContractedVisibility::boundary_distance(Vec2 p) const {

@@ -34,6 +34,9 @@ class MapSegments {
   /// bounding box meets [lo, hi]; a superset of the segments meeting the box.
   void query_box(Vec2 lo, Vec2 hi, std::vector<std::size_t>& out) const;
 
+  /// Side of the grid's square cells (m).
+  double cell_size() const { return cell_; }
+
   /// Exact classification of q against Q (dcv::locate, point_location.h).
   Side locate(Vec2 q) const;
 

@@ -229,5 +229,38 @@ TEST(ContractedVisibility, GeneratedMapMatchesBruteForce) {
   check_against_brute_force(map, cv.unlimited_domain({0.3, 0.3}, 0.1), kInf, 0.1, 1500);
 }
 
+// The bucketed nearest-wall query gives the answer of a scan of every edge, bit for bit
+// (distance and point), on a generated obstacle field: points inside, on and outside Q,
+// far outside the map's box.
+TEST(ContractedVisibility, NearestBoundaryPointIsThatOfAFullScan) {
+  const PolygonMap map = make_obstacle_field(40, 40, 8, 8, 16, 5);
+  const ContractedVisibility cv(map);
+  std::vector<const Ring*> rings{&map.boundary};
+  for (const Ring& o : map.obstacles) rings.push_back(&o);
+  std::vector<std::pair<Vec2, Vec2>> edges;  // in ring order, boundary first
+  for (const Ring* ring : rings) {
+    for (std::size_t i = 0; i < ring->size(); ++i) {
+      const Vec2 a = (*ring)[i], b = (*ring)[(i + 1) % ring->size()];
+      if (a != b) edges.push_back({a, b});
+    }
+  }
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> coord(-5, 45);
+  std::vector<Vec2> points{{-1e4, 3e3}, {20, 20}, map.boundary[0], map.obstacles[0][1]};
+  for (int k = 0; k < 2000; ++k) points.push_back({coord(rng), coord(rng)});
+  for (const Vec2 p : points) {
+    double best = std::numeric_limits<double>::infinity();
+    Vec2 expected = p;
+    for (const auto& [a, b] : edges) {
+      const Vec2 q = nearest_on_segment(p, a, b);
+      if (distance(p, q) < best) best = distance(p, q), expected = q;
+    }
+    const Vec2 got = cv.nearest_boundary_point(p);
+    ASSERT_EQ(got.x, expected.x) << p.x << "," << p.y;
+    ASSERT_EQ(got.y, expected.y) << p.x << "," << p.y;
+    ASSERT_EQ(cv.boundary_distance(p), best);
+  }
+}
+
 }  // namespace
 }  // namespace dcv

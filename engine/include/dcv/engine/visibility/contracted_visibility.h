@@ -79,9 +79,10 @@ class ContractedVisibility {
   /// dist(p, ∂Q) in double precision (relative error ~1e-16): |p − nearest_boundary_point(p)|.
   double boundary_distance(Vec2 p) const;
 
-  /// The point of ∂Q nearest to p (nearest_on_segment over every edge; the first edge in
-  /// ring order, boundary then obstacles, among equally near ones). The one nearest-wall
-  /// query of the engine: robot dynamics take their wall normal from it.
+  /// The point of ∂Q nearest to p (nearest_on_segment; the first edge in ring order,
+  /// boundary then obstacles, among equally near ones). Growing box queries of the edge
+  /// grid: the edges within a few cells of p, not all of them. The one nearest-wall query
+  /// of the engine: robot dynamics take their wall normal from it.
   Vec2 nearest_boundary_point(Vec2 p) const;
 
  private:
