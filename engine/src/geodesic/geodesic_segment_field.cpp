@@ -233,12 +233,13 @@ SegmentDistanceField::Straight SegmentDistanceField::nearest_straight(Vec2 x) co
   return best;
 }
 
-SegmentDistance SegmentDistanceField::query(Vec2 q) const {
+SegmentDistance SegmentDistanceField::query(Vec2 q) const { return from_nearest(q, nearest_straight(q)); }
+
+SegmentDistance SegmentDistanceField::from_nearest(Vec2 q, const Straight& nearest) const {
   const GeodesicMap::Impl& m = map_->impl();
   // Fast path: every candidate (straight or via a reflex vertex v, D(v) + |q − v| ≥ the
   // Euclidean distance to the segments) is at least as long as the Euclidean-nearest
   // segment point, so when that point is visible it is the answer.
-  const Straight nearest = nearest_straight(q);
   if (nearest.segment < 0) return {kInf, {}, {}, -1};
   if (m.vis.visible(q, nearest.point)) {
     return {nearest.length, nearest.point, nearest.point, nearest.segment};
@@ -247,6 +248,54 @@ SegmentDistance SegmentDistanceField::query(Vec2 q) const {
     if (node >= 0) return m.tangent(node, q) && m.vis.visible(q, point);
     return m.vis.visible(q, point);
   });
+}
+
+SegmentDistanceField::Near SegmentDistanceField::near(Vec2 center, double radius) const {
+  Near n;
+  n.field_ = this;
+  n.center_ = center;
+  n.radius_ = radius;
+  const Straight nearest = nearest_straight(center);
+  if (nearest.segment < 0 || !std::isfinite(radius) || !(radius >= 0.0)) return n;
+  // For |q − c| ≤ R the nearest segment is within D + R of q, and a segment farther than
+  // D + 2R from c is farther than D + R from q. The margin (far above the rounding of
+  // coordinates ≤ 1e6 m) only adds candidates.
+  constexpr double kMargin = 1e-6;
+  const double bound = nearest.length + 2.0 * radius + kMargin;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const BoxNode& b = boxes_[stack[--top]];
+    if (box_distance(b, center) > bound) continue;
+    if (b.left < 0) {
+      for (int k = b.first; k < b.first + b.count; ++k) {
+        const int seg = order_[k];
+        if (length(center, nearest_on_segment(center, segments_[seg].a, segments_[seg].b)) <= bound) {
+          n.candidates_.push_back(seg);
+        }
+      }
+      continue;
+    }
+    stack[top++] = b.left;
+    stack[top++] = b.right;
+  }
+  return n;
+}
+
+double SegmentDistanceField::Near::distance(Vec2 q) const {
+  if (candidates_.empty() || !(length(q, center_) <= radius_)) return field_->distance(q);
+  // The Euclidean-nearest candidate by squared length (√ is monotone: the same minimum).
+  double best = kInf;
+  Vec2 point{};
+  int segment = -1;
+  for (const int seg : candidates_) {
+    const Vec2 y = nearest_on_segment(q, field_->segments_[seg].a, field_->segments_[seg].b);
+    const double dx = q.x - y.x, dy = q.y - y.y;
+    const double l2 = dx * dx + dy * dy;
+    if (l2 < best) best = l2, point = y, segment = seg;
+  }
+  return field_->from_nearest(q, Straight{std::sqrt(best), point, segment}).distance;
 }
 
 }  // namespace dcv

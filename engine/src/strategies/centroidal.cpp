@@ -67,7 +67,10 @@ CentroidalDisCoverage::CentroidalDisCoverage(StrategyParameters parameters)
 Command CentroidalDisCoverage::do_command(const WorldView& view, std::size_t i) const {
   const WorldSnapshot& snapshot = view.snapshot();
   if (!has_reachable_share(view, i)) return fallback_command(view, i, parameters_);
-  const SegmentDistanceField& field = snapshot.share_field(i);
+  // Every point of the integration domain is within r̄ of the robot: the distance queries
+  // of the density scan only the frontier segments that can be nearest there.
+  const SegmentDistanceField::Near field =
+      snapshot.share_field(i).near(view.position(i), parameters_.integration_range);
   const DistanceFunction distance = [&field](Vec2 q) { return field.distance(q); };
   const StarDomain domain = centroidal_domain(view, i, parameters_.integration_range, parameters_);
   Command c;

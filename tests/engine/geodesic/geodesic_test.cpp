@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -163,6 +164,40 @@ TEST(SegmentDistanceField, PointSourcesAgreeWithPointDistanceOnObstacleField) {
   }
   const SegmentDistanceField empty(geo, {});
   EXPECT_TRUE(std::isinf(empty.distance(pts[1])));
+}
+
+// Queries near a centre scan only the candidate segments: the same distances bit for bit as
+// the full field, inside the radius (where candidates are used) and outside it, for a
+// frontier of many short chords around the centre (the shape of a sensed circle) on an
+// obstacle field, where many nearest points are hidden.
+TEST(SegmentDistanceField, NearQueriesGiveTheFieldsDistances) {
+  const PolygonMap map = make_obstacle_field(40, 40, 8, 8, 16, 1);
+  const GeodesicMap geo(map);
+  const Brute brute(map, /*with_graph=*/false);
+  const auto pts = random_points(brute, 400, 17);
+  std::vector<Segment2> chords;
+  const Vec2 c = pts[0];
+  for (int k = 0; k < 120; ++k) {  // a 3 m circle around the centre, and a far line
+    const double a0 = 2 * std::numbers::pi * k / 120, a1 = 2 * std::numbers::pi * (k + 1) / 120;
+    chords.push_back({c + 3.0 * Vec2{std::cos(a0), std::sin(a0)}, c + 3.0 * Vec2{std::cos(a1), std::sin(a1)}});
+  }
+  chords.push_back({{1, 1}, {39, 39}});
+  const SegmentDistanceField field(geo, chords);
+  for (const double radius : {0.5, 2.0}) {
+    const SegmentDistanceField::Near near = field.near(c, radius);
+    EXPECT_GT(near.candidate_count(), 0u);
+    EXPECT_LE(near.candidate_count(), chords.size());
+    int inside = 0;
+    for (std::size_t k = 1; k < pts.size(); ++k) {
+      // Points pulled towards the centre so that about half lie within the radius.
+      const Vec2 q = c + (radius / 12.0) * (pts[k] - c);
+      if (!brute.inside(q) || brute.on_edge(q)) continue;
+      inside += distance(q, c) <= radius;
+      ASSERT_EQ(near.distance(q), field.distance(q)) << q.x << "," << q.y;
+    }
+    EXPECT_GT(inside, 20);
+  }
+  EXPECT_EQ(SegmentDistanceField(geo, {}).near(c, 1.0).candidate_count(), 0u);
 }
 
 TEST(GeodesicSource, PathStartsFromOneSourceMatchBruteForceAndShortestPaths) {

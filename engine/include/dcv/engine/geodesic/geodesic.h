@@ -124,6 +124,27 @@ class SegmentDistanceField {
 
   const std::vector<Segment2>& segments() const { return segments_; }
 
+  /// d_g(q, segments) for many q near one point (the density evaluations of one centroid,
+  /// all within r̄ of the robot): the segments that can be Euclidean-nearest to a q within
+  /// `radius` of `center` are found once (those within D + 2·radius of `center`, D its
+  /// Euclidean distance to the segments), and each query scans only them before the
+  /// visibility test of query(). The same distance as distance(q) (an exact tie between two
+  /// different nearest points aside); a q farther than `radius` from `center` is answered
+  /// by distance(q). Keeps a pointer to the field.
+  class Near {
+   public:
+    double distance(Vec2 q) const;
+    std::size_t candidate_count() const { return candidates_.size(); }
+
+   private:
+    friend class SegmentDistanceField;
+    const SegmentDistanceField* field_ = nullptr;
+    Vec2 center_{};
+    double radius_ = 0.0;
+    std::vector<int> candidates_;
+  };
+  Near near(Vec2 center, double radius) const;
+
   /// Node of the static bounding-box hierarchy over the segments that lets a query visit
   /// the segments nearest first instead of scanning them all (leaf: `left` < 0, segments
   /// order_[first, first + count)).
@@ -139,6 +160,8 @@ class SegmentDistanceField {
     int segment;
   };
   Straight nearest_straight(Vec2 x) const;
+  /// d_g(q, segments) once the Euclidean-nearest segment point is known (query's tail).
+  SegmentDistance from_nearest(Vec2 q, const Straight& nearest) const;
   template <class Accept>
   SegmentDistance nearest_accepted(Vec2 x, bool with_nodes, Accept&& accept,
                                    double cutoff = std::numeric_limits<double>::infinity()) const;
