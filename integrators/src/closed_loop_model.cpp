@@ -1,6 +1,7 @@
 // The closed-loop model ẋ = F(x; S) of Fig. 4.8 for a frozen snapshot (Assumption 4.1).
 #include "dcv/integrators/closed_loop_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,19 @@ ClosedLoopModel::ClosedLoopModel(const WorldSnapshot& snapshot, const Strategy& 
 
 int ClosedLoopModel::dimension() const {
   return static_cast<int>(state_stride(control_.dynamics) * snapshot_->robot_count());
+}
+
+const std::vector<Command>& ClosedLoopModel::cached_commands(std::span<const double> x) const {
+  // CVODE evaluates the root functions and the right-hand side at the same state after
+  // every re-initialisation (the segment's first point): one evaluation serves both. A
+  // hit needs the same doubles, so the result is the one a fresh evaluation gives.
+  if (!cache_valid_ || !std::equal(x.begin(), x.end(), cache_x_.begin(), cache_x_.end())) {
+    cache_valid_ = false;
+    cache_commands_ = commands(x);
+    cache_x_.assign(x.begin(), x.end());
+    cache_valid_ = true;
+  }
+  return cache_commands_;
 }
 
 std::vector<Command> ClosedLoopModel::commands(std::span<const double> x) const {
@@ -52,7 +66,7 @@ void ClosedLoopModel::rhs(double /*t*/, std::span<const double> x, std::span<dou
   // A trial state outside Q_ε is not a state of the loop: the one case CVODE retries with a
   // smaller step. Every other exception of the strategies is an error of the engine.
   if (!admissible(x)) throw RecoverableRhsError("trial state outside Q_eps");
-  derivative(x, commands(x), dxdt);
+  derivative(x, cached_commands(x), dxdt);
 }
 
 void ClosedLoopModel::evaluate(std::span<const double> x, std::span<double> dxdt,
@@ -121,7 +135,7 @@ void ClosedLoopModel::event_values(double /*t*/, std::span<const double> x,
     for (double& gi : g) gi = 1.0;  // not a state of the loop: no event here
     return;
   }
-  const std::vector<Command> cmds = commands(x);
+  const std::vector<Command>& cmds = cached_commands(x);
   for (std::size_t i = 0; i < cmds.size(); ++i) {
     g[i] = snapshot_->share(i).empty() ? 1.0 : equilibrium_measure(cmds[i]) - threshold_;
   }

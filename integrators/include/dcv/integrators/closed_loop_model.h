@@ -34,7 +34,9 @@ struct EscapeCommands {
 /// "separatrix[i]", g_i = equilibrium_measure (strategy.h) − threshold (falling), armed only while the robot's
 /// (frozen) share s̃_i is non-empty (g_i ≡ 1 otherwise). A state outside Q (a trial state of
 /// the solver) makes rhs throw RecoverableRhsError, and disarms the events.
-/// Immutable; keeps references to the snapshot and the strategy.
+/// Keeps references to the snapshot and the strategy. Logically immutable; rhs and
+/// event_values share a one-entry cache of the commands at the last state (not
+/// thread-safe: one model per solver).
 class ClosedLoopModel final : public OdeSystem {
  public:
   ClosedLoopModel(const WorldSnapshot& snapshot, const Strategy& strategy,
@@ -61,6 +63,8 @@ class ClosedLoopModel final : public OdeSystem {
   void state_rhs(std::span<const double> x, const std::vector<Command>& commands,
                  std::span<double> dxdt) const;
 
+  /// commands(x), reused while x is the last state asked for (bit for bit).
+  const std::vector<Command>& cached_commands(std::span<const double> x) const;
   const ControlSettings& control_of(std::size_t robot) const {
     return escape_.escaping(robot) ? escape_.control : control_;
   }
@@ -71,6 +75,9 @@ class ClosedLoopModel final : public OdeSystem {
   std::vector<double> headings_;
   double threshold_;
   EscapeCommands escape_;
+  mutable bool cache_valid_ = false;
+  mutable std::vector<double> cache_x_;
+  mutable std::vector<Command> cache_commands_;
 };
 
 }  // namespace dcv
