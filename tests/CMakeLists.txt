@@ -36,6 +36,7 @@ dcv_add_test_suite(dcv_maps_tests LABEL unit TIMEOUT 60
     maps/angles_test.cpp
     maps/vec2_test.cpp
     maps/ring_test.cpp
+    maps/point_location_test.cpp
     maps/map_io_test.cpp
     maps/grid_import_test.cpp
     maps/json_input_test.cpp

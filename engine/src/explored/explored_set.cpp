@@ -40,7 +40,8 @@ struct Tile {
   TileKind kind = TileKind::kMixed;
   std::vector<int> walls;   // indices of Q's edges meeting the closed core
   cl::Paths u;              // U ∩ expanded
-  std::vector<Ring> u_rings;  // u in metres (exact lattice points), for locate and frontier
+  std::vector<Ring> u_rings;  // u in metres (exact lattice points), for the frontier
+  BandedRings u_locator;      // u_rings in bands, for locate
   double s_area = 0.0;      // |U ∩ Q ∩ core|
   std::vector<Polyline> frontier;
   double frontier_length = 0.0;
@@ -213,6 +214,7 @@ void ExploredSet::Impl::refresh(Tile& t) const {
   t.frontier_length = 0.0;
   t.u_rings.clear();
   for (const cl::Path& path : t.u) t.u_rings.push_back(lattice->to_ring(path, t.origin));
+  t.u_locator = BandedRings(t.u_rings);
   if (t.kind == TileKind::kAllBlocked) {
     t.s_area = 0.0;
     return;
@@ -378,7 +380,7 @@ double ExploredSet::frontier_length() const {
 Side ExploredSet::locate(Vec2 q) const {
   const Side in_q = impl_->free_space->side(q);
   if (in_q == Side::kOutside) return Side::kOutside;
-  const Side in_u = dcv::locate(q, std::span<const Ring>(impl_->tile_at(q).u_rings));
+  const Side in_u = impl_->tile_at(q).u_locator.locate(q);
   if (in_q == Side::kInside) return in_u;
   return in_u == Side::kOutside ? Side::kOutside : Side::kOnBoundary;
 }

@@ -20,8 +20,9 @@ MapSegments::MapSegments(const PolygonMap& map) {
   };
   add_ring(map.boundary);
   for (const Ring& o : map.obstacles) add_ring(o);
-  rings_.push_back(map.boundary);
-  rings_.insert(rings_.end(), map.obstacles.begin(), map.obstacles.end());
+  std::vector<Ring> rings{map.boundary};
+  rings.insert(rings.end(), map.obstacles.begin(), map.obstacles.end());
+  locator_ = BandedRings(rings);
 
   Vec2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   Vec2 hi{-lo.x, -lo.y};
@@ -78,6 +79,6 @@ void MapSegments::query_box(Vec2 lo, Vec2 hi, std::vector<std::size_t>& out) con
   out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()), out.end());
 }
 
-Side MapSegments::locate(Vec2 q) const { return dcv::locate(q, rings_); }
+Side MapSegments::locate(Vec2 q) const { return locator_.locate(q); }
 
 }  // namespace dcv::detail

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "dcv/maps/point_location.h"
 #include "dcv/maps/side.h"
 #include "dcv/maps/polygon_map.h"
 #include "dcv/maps/vec2.h"
@@ -37,7 +38,7 @@ class MapSegments {
   /// Side of the grid's square cells (m).
   double cell_size() const { return cell_; }
 
-  /// Exact classification of q against Q (dcv::locate, point_location.h).
+  /// Exact classification of q against Q (BandedRings: the answer of dcv::locate).
   Side locate(Vec2 q) const;
 
  private:
@@ -49,7 +50,7 @@ class MapSegments {
   long clamp_y(double y) const;
 
   std::vector<BoundarySegment> segments_;
-  std::vector<Ring> rings_;  ///< boundary, then obstacles: for locate
+  BandedRings locator_;      ///< boundary and obstacles, for locate
   std::vector<Vec2> vertices_;
   Vec2 origin_{};
   double cell_ = 1.0;

@@ -8,6 +8,8 @@
 /// exact for any double input. Weakly simple rings (pinches) are fine.
 
 #include <span>
+#include <utility>
+#include <vector>
 
 #include "dcv/maps/polygon_map.h"
 #include "dcv/maps/side.h"
@@ -24,5 +26,25 @@ Side locate(Vec2 q, std::span<const Ring> rings);
 /// q against Q = boundary \ ∪ obstacles (a valid map: obstacles disjoint, inside the
 /// boundary).
 Side locate(Vec2 q, const PolygonMap& map);
+
+/// locate(q, rings) for many q: the rings' edges in horizontal bands, so that a query tests
+/// only the edges of q's band. The same answer as locate(q, rings) for every q: an edge's
+/// part in the parity and the on-edge test do not depend on the others, and every edge
+/// whose y-range holds q.y is in q's band. Build O(edges + band crossings).
+class BandedRings {
+ public:
+  BandedRings() = default;
+  explicit BandedRings(std::span<const Ring> rings);
+  Side locate(Vec2 q) const;
+  bool empty() const { return edges_.empty(); }
+
+ private:
+  int band_of(double y) const;
+  std::vector<std::pair<Vec2, Vec2>> edges_;
+  double y0_ = 0.0, inverse_height_ = 0.0;
+  int bands_ = 0;
+  std::vector<int> start_;  ///< band k holds items_[start_[k] .. start_[k + 1])
+  std::vector<int> items_;
+};
 
 }  // namespace dcv
