@@ -36,7 +36,8 @@ for ((k = 0; k < reps; ++k)); do
   for which in base new; do
     bin=$base_bin; [[ $which == new ]] && bin=$new_bin
     # time's line comes last on stderr, after anything the run printed there
-    /usr/bin/time -f "%U" "$bin" run "$@" --out "$out/$which.json" >/dev/null 2>"$out/err"
+    /usr/bin/time -f "%U" "$bin" run "$@" --out "$out/$which.json" --svg "$out/$which.svg" \
+        >/dev/null 2>"$out/err"
     t=$(tail -1 "$out/err")
     if [[ $which == base ]]; then tb+=("$t"); else tn+=("$t"); fi
   done
