@@ -10,15 +10,6 @@
 #include "dcv/maps/angles.h"
 
 namespace dcv {
-namespace {
-
-Vec2 saturate(Vec2 u, double limit) {
-  const double len = norm(u);
-  return len > limit ? (limit / len) * u : u;
-}
-
-}  // namespace
-
 WallClearance wall_clearance(const ContractedVisibility& walls, Vec2 p, double epsilon) {
   const Vec2 nearest = walls.nearest_boundary_point(p);
   const double best = distance(p, nearest);

@@ -30,4 +30,14 @@ TEST(Vec2, PointSegmentDistanceIsTheDistanceToTheNearestPoint) {
 }
 
 }  // namespace
+TEST(Vec2, SaturateScalesDownToTheLimitOnly) {
+  const Vec2 long_u = saturate({3, 4}, 1.0);  // |u| = 5
+  EXPECT_DOUBLE_EQ(long_u.x, 0.6);
+  EXPECT_DOUBLE_EQ(long_u.y, 0.8);
+  const Vec2 short_u = saturate({0.3, 0.4}, 1.0);
+  EXPECT_EQ(short_u.x, 0.3);  // unchanged, bit for bit
+  EXPECT_EQ(short_u.y, 0.4);
+  EXPECT_EQ(saturate({0, 0}, 1.0).x, 0.0);
+}
+
 }  // namespace dcv

@@ -4,15 +4,6 @@
 #include <cmath>
 
 namespace dcv {
-namespace {
-
-Vec2 saturate(Vec2 u, double limit) {
-  const double len = norm(u);
-  return len > limit ? (limit / len) * u : u;
-}
-
-}  // namespace
-
 Vec2 normalised_velocity(const Command& command, double speed) {
   if (command.mode == RobotMode::kFallback) return speed * saturate(command.step, 1.0);
   return speed * command.velocity_direction;

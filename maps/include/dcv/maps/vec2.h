@@ -30,6 +30,11 @@ constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 /// underflow is a concern, and std::hypot's guard against them made it 10–40 % of a run's
 /// time (the frontier density's distance queries).
 inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
+/// u scaled down to length `limit` if longer (the saturation of (3.13)), else u itself.
+inline Vec2 saturate(Vec2 u, double limit) {
+  const double len = norm(u);
+  return len > limit ? (limit / len) * u : u;
+}
 inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
 
 /// The point of the closed segment [a, b] nearest to q (a == b allowed), in double
