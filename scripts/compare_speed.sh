@@ -7,7 +7,8 @@
 #
 # BASE and NEW are discoverage binaries, or git revisions of this repository, which are
 # built first (the `discoverage` target only, Release, in /tmp/dcv-speed-REV; ~10 min each
-# on 2 cores). User time, not wall time: the machine may be shared. Example, the main job's
+# on 2 cores; an old revision needs the packages it used, e.g. fea896c libeigen3-dev). User
+# time, not wall time: the machine may be shared. Example, the main job's
 # first 40 s against an older commit:
 #   scripts/compare_speed.sh -n 3 fea896c build/cli/discoverage -- \
 #       --config results/main_job/run.json --t-max 40
