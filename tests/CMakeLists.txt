@@ -69,6 +69,7 @@ dcv_add_test_suite(dcv_integrators_tests LABEL scenario TIMEOUT 300
     integrators/admissible_move_test.cpp
     integrators/exploration_test.cpp
     integrators/dynamics_test.cpp
+    integrators/physics_reference_test.cpp
     integrators/scenario_test.cpp
   LIBS dcv::integrators)
 
