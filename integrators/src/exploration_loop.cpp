@@ -207,10 +207,10 @@ void ExplorationLoop::sample(double t, const std::vector<Vec2>& positions,
     r.heading = physical ? unicycle_headings[i] : c.heading;
     r.mode = c.mode;
     r.target = c.target;
-    r.gradient_norm = c.gradient_norm;
-    r.H = c.H;
+    r.gradient_norm = c.objective.gradient_norm;
+    r.H = c.objective.H;
     r.frontier_length = c.frontier_length;
-    s.H += c.H;
+    s.H += c.objective.H;
     if (snapshot_->share(i).empty()) ++unemployed;
     s.robots.push_back(r);
   }

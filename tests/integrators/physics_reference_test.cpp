@@ -106,7 +106,7 @@ TEST(PhysicsReference, MinDistCommandsAreTheGeometrys) {
     EXPECT_NEAR(cs[i].target.x, kMinDist[i].target.x, 1e-9) << "robot " << i;
     EXPECT_NEAR(cs[i].target.y, kMinDist[i].target.y, 1e-9) << "robot " << i;
     EXPECT_NEAR(cs[i].heading, kMinDist[i].heading, 1e-9) << "robot " << i;
-    EXPECT_NEAR(cs[i].H, kMinDist[i].H, 1e-9) << "robot " << i;
+    EXPECT_NEAR(cs[i].objective.H, kMinDist[i].H, 1e-9) << "robot " << i;
     expect_velocity(dxdt, i, kMinDist[i].heading, 1e-9);
   }
 }
@@ -125,7 +125,7 @@ TEST(PhysicsReference, CentroidalCommandsWithinTheQuadratureTolerance) {
     const Reference& r = kCentroidal[i];
     EXPECT_NEAR(cs[i].target.x, r.target.x, target_tolerance) << "robot " << i;
     EXPECT_NEAR(cs[i].target.y, r.target.y, target_tolerance) << "robot " << i;
-    EXPECT_NEAR(cs[i].H, r.H, 2.0 * config.quadrature.relative * r.H) << "robot " << i;
+    EXPECT_NEAR(cs[i].objective.H, r.H, 2.0 * config.quadrature.relative * r.H) << "robot " << i;
     const double step = distance(r.target, scene().positions[i]);
     ASSERT_GT(step, 10.0 * target_tolerance);
     EXPECT_NEAR(cs[i].heading, r.heading, target_tolerance / step) << "robot " << i;
@@ -142,7 +142,7 @@ TEST(PhysicsReference, OrientationCommandsKeepTheirHeadings) {
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const Reference& r = kOrientation[i];
     EXPECT_NEAR(cs[i].heading, r.heading, 1e-3) << "robot " << i;
-    EXPECT_NEAR(cs[i].H, r.H, 1e-3 * r.H) << "robot " << i;
+    EXPECT_NEAR(cs[i].objective.H, r.H, 1e-3 * r.H) << "robot " << i;
     EXPECT_NEAR(distance(cs[i].target, r.target), 0.0, 1e-3) << "robot " << i;
     expect_velocity(dxdt, i, r.heading, 1e-3);
   }

@@ -17,13 +17,13 @@ Command centroid_command(const StarDomain& domain, const Density& density,
   c.heading = heading;
   if (domain.sectors.empty()) return c;
   const WeightedMoments m = weighted_moments(domain, density, tolerance);
-  c.mass = m.mass;
-  c.H = m.polar_moment;
+  c.objective.mass = m.mass;
+  c.objective.H = m.polar_moment;
   if (!(m.mass != 0.0) || !std::isfinite(m.mass)) return c;
   // ∂H/∂p = 2A_φ(p − m_φ) = 2(A_φ p − ∫ q φ): well defined for any sign of A_φ.
-  c.gradient = 2.0 * (m.mass * p - m.first_moment);
-  c.gradient_norm = norm(c.gradient);
-  c.step = (-1.0 / (2.0 * std::abs(m.mass))) * c.gradient;
+  c.objective.gradient = 2.0 * (m.mass * p - m.first_moment);
+  c.objective.gradient_norm = norm(c.objective.gradient);
+  c.step = (-1.0 / (2.0 * std::abs(m.mass))) * c.objective.gradient;
   c.target = p + c.step;
   const double len = norm(c.step);
   if (len > 0) {

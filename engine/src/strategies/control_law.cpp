@@ -11,9 +11,9 @@ Vec2 normalised_velocity(const Command& command, double speed) {
 
 Vec2 single_integrator_velocity(const Command& command, double gain, double max_speed,
                                 GainConvention convention) {
-  const Vec2 u = convention == GainConvention::kFolded || command.gradient == Vec2{0, 0}
+  const Vec2 u = convention == GainConvention::kFolded || command.objective.gradient == Vec2{0, 0}
                      ? gain * command.step
-                     : -gain * command.gradient;
+                     : -gain * command.objective.gradient;
   return saturate(u, max_speed);
 }
 

@@ -78,15 +78,15 @@ Command CoverageStrategy::do_command(const WorldView& view, std::size_t i) const
   c.target = p;
   if (domain.sectors.empty()) return c;
   const WeightedMoments m = weighted_moments(domain, density, parameters_.quadrature);
-  c.mass = m.mass;
-  c.H = -m.mass;
+  c.objective.mass = m.mass;
+  c.objective.H = -m.mass;
   const Vec2 descent = arc_normal_integral(domain, r, density, parameters_.quadrature);
-  c.gradient = -1.0 * descent;
-  c.gradient_norm = norm(descent);
+  c.objective.gradient = -1.0 * descent;
+  c.objective.gradient_norm = norm(descent);
   c.step = descent;
   c.target = p + descent;
-  if (c.gradient_norm > 0) {
-    c.velocity_direction = (1.0 / c.gradient_norm) * descent;
+  if (c.objective.gradient_norm > 0) {
+    c.velocity_direction = (1.0 / c.objective.gradient_norm) * descent;
     c.heading = std::atan2(descent.y, descent.x);
   }
   return c;

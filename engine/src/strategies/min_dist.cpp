@@ -30,7 +30,7 @@ Command MinDistStrategy::do_command(const WorldView& view, std::size_t i) const 
   c.frontier_length = share.length;
   c.heading = view.heading(i);
   c.target = nearest.nearest;
-  c.H = nearest.distance;
+  c.objective.H = nearest.distance;
   const Vec2 leg = nearest.first_waypoint - p;
   const double len = norm(leg);
   if (len > 0 && nearest.distance > 0) {
@@ -57,8 +57,8 @@ Command MinDistStrategy::do_command(const WorldView& view, std::size_t i) const 
     }
     c.velocity_direction = e;
     c.step = nearest.distance * e;
-    c.gradient = -1.0 * e;
-    c.gradient_norm = 1.0;
+    c.objective.gradient = -1.0 * e;
+    c.objective.gradient_norm = 1.0;
     c.heading = std::atan2(e.y, e.x);
   }
   return c;

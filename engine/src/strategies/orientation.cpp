@@ -218,12 +218,12 @@ Command OrientationDisCoverage::do_command(const WorldView& view, std::size_t i)
   const Vec2 u{std::cos(best), std::sin(best)};
   c.step = u;
   c.velocity_direction = u;
-  c.gradient_norm = std::abs(objective.derivative(delta0));
+  c.objective.gradient_norm = std::abs(objective.derivative(delta0));
 
   // H_orient,i(δ*) (4.39)/(4.49) by the same composite Gauss–Legendre sum that the heading
   // search maximises: H is then exactly the maximised value, and a right-hand-side
   // evaluation costs half of what an extra adaptive line integral over s̃_i did.
-  c.H = objective.value(best);
+  c.objective.H = objective.value(best);
 
   const MapIndices& indices = view.indices();
   const StarDomain free =

@@ -44,13 +44,15 @@ Command Strategy::command(const WorldView& view, std::size_t i) const {
   }
   Command c = do_command(view, i);
   if (!finite(c.target) || !finite(c.step) || !finite(c.velocity_direction) ||
-      !finite(c.gradient) || !std::isfinite(c.gradient_norm) || !std::isfinite(c.H) ||
+      !finite(c.objective.gradient) || !std::isfinite(c.objective.gradient_norm) ||
+      !std::isfinite(c.objective.H) ||
       !std::isfinite(c.heading)) {
     std::ostringstream msg;
     msg.precision(17);
     msg << "Strategy::command: " << name() << " produced a non-finite command for robot " << i
         << " at (" << p.x << ", " << p.y << "): target (" << c.target.x << ", " << c.target.y
-        << "), gradient norm " << c.gradient_norm << ", H " << c.H << ", heading " << c.heading
+        << "), gradient norm " << c.objective.gradient_norm << ", H " << c.objective.H
+        << ", heading " << c.heading
         << ", frontier length " << c.frontier_length;
     throw std::logic_error(msg.str());
   }

@@ -106,12 +106,12 @@ TEST(CentroidalStrategy, PointsTowardTheFrontierAndMatchesBruteForce) {
       polar += d2 * phi * h * h;
     }
   }
-  EXPECT_NEAR(c.mass, mass, 2e-3 * mass);
+  EXPECT_NEAR(c.objective.mass, mass, 2e-3 * mass);
   expect_near(c.target, {mx / mass, my / mass}, 1e-4);
-  EXPECT_NEAR(c.H, polar, 5e-3 * polar);
+  EXPECT_NEAR(c.objective.H, polar, 5e-3 * polar);
   // ∂H/∂p = 2A_φ(p − m_φ) (4.7).
-  expect_near(c.gradient, 2.0 * c.mass * (Vec2{5, 3} - c.target), 1e-12);
-  EXPECT_NEAR(c.gradient_norm, norm(c.gradient), 1e-15);
+  expect_near(c.objective.gradient, 2.0 * c.objective.mass * (Vec2{5, 3} - c.target), 1e-12);
+  EXPECT_NEAR(c.objective.gradient_norm, norm(c.objective.gradient), 1e-15);
 }
 
 TEST(CentroidalStrategy, NegativeDistanceDensityAlsoMovesTowardTheFrontier) {
@@ -120,10 +120,10 @@ TEST(CentroidalStrategy, NegativeDistanceDensityAlsoMovesTowardTheFrontier) {
   StrategyParameters params = defaults();
   params.density = FrontierDensityKind::kNegativeDistance;  // (4.6)
   const Command c = CentroidalDisCoverage(params).command(view, 0);
-  EXPECT_LT(c.mass, 0.0);
+  EXPECT_LT(c.objective.mass, 0.0);
   expect_near(c.velocity_direction, {1, 0}, 1e-9);
   // The true gradient 2A_φ(p − m_φ) with A_φ < 0 points away from the frontier.
-  EXPECT_LT(c.gradient.x, 0.0);
+  EXPECT_LT(c.objective.gradient.x, 0.0);
 }
 
 TEST(CentroidalStrategy, VisibilityDomainEqualsVoronoiDomainInAConvexMapWithZeroEpsilon) {
@@ -137,7 +137,7 @@ TEST(CentroidalStrategy, VisibilityDomainEqualsVoronoiDomainInAConvexMapWithZero
     const Command ca = CentroidalDisCoverage(a).command(view, i);
     const Command cb = CentroidalDisCoverage(b).command(view, i);
     expect_near(ca.target, cb.target, 1e-9);
-    EXPECT_NEAR(ca.mass, cb.mass, 1e-9);
+    EXPECT_NEAR(ca.objective.mass, cb.objective.mass, 1e-9);
   }
 }
 
@@ -151,7 +151,7 @@ TEST(CentroidalStrategy, NoFrontierGivesFallbackToTheRoomCentre) {
     const Command c = CentroidalDisCoverage(params).command(view, 0);
     EXPECT_EQ(c.mode, RobotMode::kFallback);
     expect_near(c.target, {5, 3}, 1e-9);
-    EXPECT_NEAR(c.mass, model == DomainModel::kAuto ? 60.0 : 9.4 * 5.4, 1e-9);
+    EXPECT_NEAR(c.objective.mass, model == DomainModel::kAuto ? 60.0 : 9.4 * 5.4, 1e-9);
     // Section 5.2.2: u = m − p limited to ‖u‖ ≤ 1 → full speed here.
     const Vec2 v = normalised_velocity(c, 0.2);
     EXPECT_NEAR(norm(v), 0.2, 1e-12);
@@ -181,7 +181,7 @@ TEST(CentroidalStrategy, GradientVanishesAtTheCentroidalConfiguration) {
   const WorldSnapshot snap(room(), {}, all_explored(), {{5, 3}});
   const WorldView view(snap, {{5, 3}});
   const Command c = FallbackStrategy(defaults()).command(view, 0);
-  EXPECT_LT(c.gradient_norm, 1e-10);
+  EXPECT_LT(c.objective.gradient_norm, 1e-10);
   EXPECT_EQ(normalised_velocity(c, 0.2).x, 0.2 * c.step.x);
   EXPECT_LT(norm(normalised_velocity(c, 0.2)), 1e-12);
 }
@@ -255,10 +255,10 @@ TEST(CentroidalStrategy, NonconvexDomainAndDensityMatchBruteForce) {
       mass += phi * h * h, mx += q.x * phi * h * h, my += q.y * phi * h * h;
     }
   }
-  EXPECT_NEAR(c.mass, mass, 5e-3 * mass);
+  EXPECT_NEAR(c.objective.mass, mass, 5e-3 * mass);
   expect_near(c.target, {mx / mass, my / mass}, 2e-3);
   // The domain is really cut: its mass is well below the half disk.
-  EXPECT_LT(c.mass, 0.75 * kPi * r * r);
+  EXPECT_LT(c.objective.mass, 0.75 * kPi * r * r);
 }
 
 TEST(CentroidalStrategy, SnapshotFromAnExploredSetSteersIntoUnexploredSpace) {
@@ -300,7 +300,7 @@ TEST(MinDistStrategy, NearestFrontierPointInAConvexRoom) {
   const Command c = make_strategy(StrategyType::kMinDist, defaults())->command(view, 0);
   expect_near(c.target, {7, 3}, 1e-12);
   expect_near(c.velocity_direction, {1, 0}, 1e-12);
-  EXPECT_NEAR(c.H, 2.0, 1e-12);
+  EXPECT_NEAR(c.objective.H, 2.0, 1e-12);
   expect_near(c.step, {2, 0}, 1e-12);
 }
 
@@ -315,7 +315,7 @@ TEST(MinDistStrategy, FirstPathSegmentAroundTheCrossPointsToTheRightCorner) {
   expect_near(c.target, {11, 5.6}, 1e-12);
   const Vec2 corner{10.5, 4.9};
   expect_near(c.velocity_direction, (1.0 / distance(corner, p)) * (corner - p), 1e-12);
-  EXPECT_NEAR(c.H, distance(p, corner) + distance(corner, {11, 5.6}), 1e-12);
+  EXPECT_NEAR(c.objective.H, distance(p, corner) + distance(corner, {11, 5.6}), 1e-12);
 }
 
 // With ε > 0 the heading passes the corner at distance ε (the first leg of the path in Q_ε):
@@ -338,7 +338,7 @@ TEST(MinDistStrategy, WithEpsilonTheHeadingPassesTheCornerAtDistanceEpsilon) {
     const WorldSnapshot snap(rooms4(), {{{11, 5.6}, {11, 6.6}}}, explored_left_of(11), {p});
     const Command c = strategy->command(WorldView(snap, {p}), 0);
     expect_near(c.velocity_direction, rotated(u, -std::asin(0.1 / d)), 1e-12);
-    EXPECT_NEAR(c.H, d + distance(corner, {11, 5.6}), 1e-12);
+    EXPECT_NEAR(c.objective.H, d + distance(corner, {11, 5.6}), 1e-12);
   }
   // A frontier segment from (7, 3) up to (7, 5.5) in the convex room, the robot below its
   // lower end: the nearest point is that end, and the path turns left there.
@@ -405,7 +405,7 @@ TEST(OrientationStrategy, HeadingTowardASingleFrontierSegment) {
         const double d2 = (x - 5.0) * (x - 5.0) + 4.0;
         brute += std::exp(-a * a / (2 * 0.5 * 0.5) - d2 / (2 * 2.0 * 2.0)) / n;
       }
-      EXPECT_NEAR(c.H, brute, 1e-9 * brute);
+      EXPECT_NEAR(c.objective.H, brute, 1e-9 * brute);
       // The target is the free r̄-range along δ*: p + 0.5·(0, 1).
       expect_near(c.target, {5, 3.5}, 1e-7);
     }
@@ -429,7 +429,7 @@ TEST(OrientationStrategy, LocalMaximumIsFollowedGlobalOptionFindsTheLargerLobe) 
   params.heading_search = HeadingSearchMode::kGlobal;
   const Command global = OrientationDisCoverage(params).command(view, 0);
   EXPECT_NEAR(global.heading, 3 * kPi / 4, 1e-3);
-  EXPECT_GT(global.H, local.H);
+  EXPECT_GT(global.objective.H, local.objective.H);
 }
 
 TEST(OrientationStrategy, StarShapedTransformAroundTheCross) {
@@ -481,16 +481,16 @@ TEST(CoverageStrategy, TwoRobotsInARectangleTargetTheCentroidsOfTheirHalves) {
     expect_near(c0.target, {1, 1}, 1e-9);
     expect_near(c1.target, {3, 1}, 1e-9);
     // (3.14): J = A((w² + h²)/12 + |c − p|²) for the 2 × 2 half; (3.16): 2A(p − m).
-    EXPECT_NEAR(c0.H, 4.0 * (8.0 / 12.0 + 0.09), 1e-9);
-    expect_near(c0.gradient, {0, -2.4}, 1e-9);
+    EXPECT_NEAR(c0.objective.H, 4.0 * (8.0 / 12.0 + 0.09), 1e-9);
+    expect_near(c0.objective.gradient, {0, -2.4}, 1e-9);
   }
   // At the centroidal Voronoi configuration the gradients vanish.
   const std::vector<Vec2> cvt{{1, 1}, {3, 1}};
   const WorldSnapshot snap2(rectangle(), {}, all_explored(), cvt);
   const WorldView view2(snap2, cvt);
   const auto cover = make_strategy(StrategyType::kCoverageCover, defaults());
-  EXPECT_LT(cover->command(view2, 0).gradient_norm, 1e-10);
-  EXPECT_LT(cover->command(view2, 1).gradient_norm, 1e-10);
+  EXPECT_LT(cover->command(view2, 0).objective.gradient_norm, 1e-10);
+  EXPECT_LT(cover->command(view2, 1).objective.gradient_norm, 1e-10);
 }
 
 TEST(CoverageStrategy, LimitedAndAreaGradientsNearAWall) {
@@ -514,10 +514,10 @@ TEST(CoverageStrategy, LimitedAndAreaGradientsNearAWall) {
   const WorldSnapshot free_snap(room(), {}, all_explored(), {{5, 3}});
   const WorldView free_view(free_snap, {{5, 3}});
   EXPECT_LT(make_strategy(StrategyType::kCoverageLimited, defaults())->command(free_view, 0)
-                .gradient_norm,
+                .objective.gradient_norm,
             1e-12);
   EXPECT_LT(make_strategy(StrategyType::kCoverageArea, defaults())->command(free_view, 0)
-                .gradient_norm,
+                .objective.gradient_norm,
             1e-12);
 }
 
@@ -537,7 +537,7 @@ TEST(CoverageStrategy, GaussianMixtureShiftsTheCentroidTowardTheMean) {
 TEST(ControlLaw, SingleIntegratorFoldsTheGainAndSaturates) {
   Command c;
   c.step = {0.3, 0.4};
-  c.gradient = 2.0 * 5.0 * Vec2{-0.3, -0.4};  // 2A(p − m) with A = 5
+  c.objective.gradient = 2.0 * 5.0 * Vec2{-0.3, -0.4};  // 2A(p − m) with A = 5
   expect_near(single_integrator_velocity(c, 0.2, 1.0), {0.06, 0.08}, 1e-15);
   expect_near(single_integrator_velocity(c, 0.2, 1.0, GainConvention::kFullGradient),
               {0.6, 0.8}, 1e-15);
@@ -612,14 +612,16 @@ TYPED_TEST(StrategyConformance, CommandsAreFiniteUnitAndInsideQ) {
     // is the norm of the gradient reported (orientation's is |∂H/∂δ| (4.43), a scalar).
     if (TypeParam::value == StrategyType::kCoverageArea) {
       // H_area (3.18) = −A_φ(V_i ∩ B_r̄): each robot's r̄-disk lies inside its cell here.
-      EXPECT_NEAR(c.H, -std::numbers::pi * params.integration_range * params.integration_range,
+      EXPECT_NEAR(c.objective.H,
+                  -std::numbers::pi * params.integration_range * params.integration_range,
                   1e-9)
           << " robot " << i;
     } else {
-      EXPECT_GT(c.H, 0.0) << strategy->name() << " robot " << i;
+      EXPECT_GT(c.objective.H, 0.0) << strategy->name() << " robot " << i;
     }
     if (TypeParam::value != StrategyType::kOrientation) {
-      EXPECT_DOUBLE_EQ(c.gradient_norm, norm(c.gradient)) << strategy->name() << " robot " << i;
+      EXPECT_DOUBLE_EQ(c.objective.gradient_norm, norm(c.objective.gradient))
+          << strategy->name() << " robot " << i;
     }
     if (TypeParam::value != StrategyType::kCoverageArea) {  // its target is p + ∫n φ ds
       EXPECT_NE(rooms4().visibility().locate(c.target), Side::kOutside)
@@ -653,9 +655,9 @@ TEST(CentroidalStrategy, CoincidentRobotsTheLowerIndexKeepsTheCell) {
   const WorldSnapshot snap(rooms4(), {}, all_explored(), robots);
   const WorldView view(snap, robots);
   const FallbackStrategy fallback(defaults());
-  EXPECT_GT(fallback.command(view, 0).mass, 1.0);
+  EXPECT_GT(fallback.command(view, 0).objective.mass, 1.0);
   const Command c1 = fallback.command(view, 1);
-  EXPECT_EQ(c1.mass, 0.0);
+  EXPECT_EQ(c1.objective.mass, 0.0);
   expect_near(c1.target, robots[1], 0.0);
   EXPECT_EQ(norm(c1.velocity_direction), 0.0);
 }

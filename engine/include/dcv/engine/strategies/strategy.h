@@ -23,7 +23,31 @@ namespace dcv {
 /// centroidal search (sections 4.2.5, 5.2.2). Coverage strategies always report kExplore.
 enum class RobotMode { kExplore, kFallback };
 
-/// The per-robot result of a strategy, for robot i at position p.
+/// What a strategy reports of its objective at the robot's state: read by the trace, the
+/// separatrix test and analysis, never by the control law. Per strategy (docs/strategies.md):
+/// | field | centroidal, fallback, coverage cover/lim | MinDist | orientation | coverage area |
+/// | H | J_φ(D, p) | d_g(p, q*) | H_orient,i(δ*) | −A_φ(V_i ∩ B̄(p, r)) |
+/// | gradient | 2A_φ(p − m_φ) | −e(p, q*) | 0 | (3.19) |
+/// | gradient_norm | ‖gradient‖ | 1 | \|∂H_orient/∂δ\| at δ_i | ‖gradient‖ |
+/// | mass | A_φ(D) | 0 | 0 | A_φ(V_i ∩ B̄(p, r)) |
+struct ObjectiveReport {
+  /// H_i: J_φ(D, p) = ∫_D ‖q − p‖² φ dq (first term of (4.1)/(4.22), (3.14), (3.21); the
+  /// r̄²·A_φ(V_i \ D) term of (4.1)/(3.21) is not computed: it does not enter the gradient);
+  /// d_g(p, q*) for MinDist; H_orient,i(δ*) (4.39)/(4.49); −A_φ(V_i ∩ B̄(p, r)) (3.18).
+  double H = 0.0;
+  /// ∂H_i/∂p_i as the thesis writes it before folding: 2A_φ(D)(p − m_φ(D)) (Cortés et al.:
+  /// H = Σ∫_D ‖q − p‖² φ dq ⇒ ∂H/∂p = 2A_φ(p − m_φ)); −e(p, q*) for MinDist
+  /// (∂d_g(p, q*)/∂p); (3.19) for coverage area; zero for orientation (its variable is δ).
+  Vec2 gradient{};
+  /// ‖gradient‖; for orientation |∂H_orient/∂δ| at the robot's current heading (4.43).
+  double gradient_norm = 0.0;
+  /// A_φ(D) of the integration domain (0 for MinDist and orientation).
+  double mass = 0.0;
+};
+
+/// The per-robot result of a strategy, for robot i at position p: what the control law
+/// (control_law.h) needs — mode, target, step, direction, heading — and, apart, what the
+/// strategy reports of its objective.
 struct Command {
   RobotMode mode = RobotMode::kExplore;
   /// What the robot steers for: the weighted centroid m_φ (centroidal, fallback, coverage
@@ -36,25 +60,15 @@ struct Command {
   /// T_p(q*) − p = d_g(p, q*)·e(p, q*) (MinDist, Def. 4.1); u(δ*) (orientation, 4.44);
   /// −∂H_area/∂p (coverage area (3.19), nothing to fold).
   Vec2 step{};
-  /// step/‖step‖, or zero when step is zero (an equilibrium).
+  /// The unit direction of motion of the normalised law: step/‖step‖ (e(p, q*) for MinDist,
+  /// u(δ*) for orientation), or zero when step is zero (an equilibrium).
   Vec2 velocity_direction{};
-  /// ∂H_i/∂p_i as the thesis writes it before folding: 2A_φ(D)(p − m_φ(D)) (Cortés et al.:
-  /// H = Σ∫_D ‖q − p‖² φ dq ⇒ ∂H/∂p = 2A_φ(p − m_φ)); −e(p, q*) for MinDist
-  /// (∂d_g(p, q*)/∂p); (3.19) for coverage area; zero for orientation (its variable is δ).
-  Vec2 gradient{};
-  /// ‖gradient‖; for orientation |∂H_orient/∂δ| at the robot's current heading (4.43).
-  double gradient_norm = 0.0;
-  /// H_i: J_φ(D, p) = ∫_D ‖q − p‖² φ dq (first term of (4.1)/(4.22), (3.14), (3.21); the
-  /// r̄²·A_φ(V_i \ D) term of (4.1)/(3.21) is not computed: it does not enter the gradient);
-  /// d_g(p, q*) for MinDist; H_orient,i(δ*) (4.39)/(4.49); −A_φ(V_i ∩ B̄(p, r)) (3.18).
-  double H = 0.0;
   /// δ* for orientation; otherwise the direction of `step` (atan2), or the robot's current
   /// heading when step is zero.
   double heading = 0.0;
-  /// Length of the robot's frontier share s̃_i (m); 0 for coverage.
+  /// Length of the robot's frontier share s̃_i (m); 0 for coverage and in fallback mode.
   double frontier_length = 0.0;
-  /// A_φ(D) of the integration domain (0 for MinDist and orientation).
-  double mass = 0.0;
+  ObjectiveReport objective;
 };
 
 /// How far a command is from an equilibrium ∂H_i/∂p_i = 0, as the separatrix event
@@ -64,7 +78,7 @@ struct Command {
 /// d_g = 11 m, σ = 2 m) and falls below any fixed threshold far from the frontier although
 /// the centroid is well off p; otherwise (MinDist, orientation) ‖gradient‖ as reported.
 inline double equilibrium_measure(const Command& c) {
-  return c.mass != 0.0 ? norm(c.step) : c.gradient_norm;
+  return c.objective.mass != 0.0 ? norm(c.step) : c.objective.gradient_norm;
 }
 
 /// The interface (STYLE.md §4): public non-virtual `command` checks, private `do_command`
