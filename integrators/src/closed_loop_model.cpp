@@ -49,8 +49,7 @@ std::vector<Command> ClosedLoopModel::commands(std::span<const double> x) const 
   std::vector<Command> out;
   out.reserve(view.robot_count());
   for (std::size_t i = 0; i < view.robot_count(); ++i) {
-    out.push_back(escape_.escaping(i) ? escape_.strategy->command(view, i)
-                                      : strategy_->command(view, i));
+    out.push_back(escape_.command(*strategy_, view, i));
   }
   return out;
 }

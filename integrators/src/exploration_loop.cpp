@@ -32,26 +32,21 @@ ExplorationLoop::ExplorationLoop(const RunConfig& config, const MapIndices& indi
   if (config.separatrix.stall_escape == StallEscape::kNearestFrontier &&
       !is_coverage(config.strategy) && config.strategy != StrategyType::kMinDist) {
     escape_strategy_ = make_strategy(StrategyType::kMinDist, strategy_parameters(config));
-    escape_control_ = control_;
+    escape_.strategy = escape_strategy_.get();
+    escape_.control = control_;
     // MinDist in continuous time slides along walls (control_settings): so does its escape.
     if (config.time == TimeMode::kContinuous) {
-      escape_control_.wall_slide_distance = config.integration_range;
+      escape_.control.wall_slide_distance = config.integration_range;
     }
   }
 }
 
 Command ExplorationLoop::command(const WorldView& view, std::size_t i) const {
-  const bool escaping = i < escaping_.size() && escaping_[i];
-  return escaping ? escape_strategy_->command(view, i) : strategy_->command(view, i);
-}
-
-EscapeCommands ExplorationLoop::escape_commands() const {
-  if (escaping_.empty()) return {};
-  return EscapeCommands{escape_strategy_.get(), escaping_, escape_control_};
+  return escape_.command(*strategy_, view, i);
 }
 
 bool ExplorationLoop::begin_escape(double t) {
-  if (!escape_strategy_ || !escaping_.empty()) return false;
+  if (!escape_strategy_ || !escape_.robots.empty()) return false;
   std::vector<bool> robots(snapshot_->robot_count(), false);
   bool any = false;
   for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -66,7 +61,7 @@ bool ExplorationLoop::begin_escape(double t) {
                                "is sensed"});
     }
   }
-  escaping_ = std::move(robots);
+  escape_.robots = std::move(robots);
   escape_area_ = explored_.explored_area();
   ++trace_.solver.stall_escapes;
   check_t_ = t;
@@ -135,16 +130,16 @@ void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
   // its sensed disks shift), which are no progress.
   const double area = explored_.explored_area();
   const double progress_area = 2.0 * config_.sensing_range * config_.solver.mapping_spacing;
-  if (!escaping_.empty()) {
+  if (!escape_.robots.empty()) {
     // A stall escape ends with the first progress in area; a robot whose share emptied
     // leaves it (the strategy's fallback law takes over).
     bool any = false;
     for (std::size_t i = 0; i < n; ++i) {
-      escaping_[i] = escaping_[i] && !share_empty_[i];
-      any = any || escaping_[i];
+      escape_.robots[i] = escape_.robots[i] && !share_empty_[i];
+      any = any || escape_.robots[i];
     }
     if (!any || area >= escape_area_ + progress_area) {
-      escaping_.clear();
+      escape_.robots.clear();
       trace_.events.push_back({t, "stall_escape_end", -1,
                                any ? "new area sensed" : "no robot with frontier left"});
     }

@@ -26,7 +26,7 @@ class ExplorationLoop {
   /// Robot i's command: the run's strategy, or MinDist while robot i escapes a stall.
   Command command(const WorldView& view, std::size_t i) const;
   /// The robots escaping a stall, for the closed-loop model of the current snapshot.
-  EscapeCommands escape_commands() const;
+  const EscapeCommands& escape_commands() const { return escape_; }
   const ControlSettings& control() const { return control_; }
   const WorldSnapshot& snapshot() const { return *snapshot_; }
   Trace& trace() { return trace_; }
@@ -95,8 +95,8 @@ class ExplorationLoop {
   std::unique_ptr<Strategy> strategy_;
   ControlSettings control_;
   std::unique_ptr<Strategy> escape_strategy_;  ///< MinDist, when stall escapes are on
-  ControlSettings escape_control_;
-  std::vector<bool> escaping_;                 ///< per robot; empty: no escape under way
+  /// escape_.robots: per robot; empty: no escape under way.
+  EscapeCommands escape_;
   double escape_area_ = 0.0;                   ///< explored area (m²) when the escape began
   ExploredSet explored_;
   std::optional<WorldSnapshot> snapshot_;

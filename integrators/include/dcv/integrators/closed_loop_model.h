@@ -22,6 +22,10 @@ struct EscapeCommands {
   std::vector<bool> robots;
   ControlSettings control;
   bool escaping(std::size_t i) const { return strategy && i < robots.size() && robots[i]; }
+  /// Robot i's command: the escape's while robot i escapes, else `run_strategy`'s.
+  Command command(const Strategy& run_strategy, const WorldView& view, std::size_t i) const {
+    return escaping(i) ? strategy->command(view, i) : run_strategy.command(view, i);
+  }
 };
 
 /// The closed-loop model for one frozen snapshot: state x = (p_1x, p_1y, …, p_Nx, p_Ny),
