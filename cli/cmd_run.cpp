@@ -15,6 +15,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -91,28 +92,13 @@ class FlagOverlay {
   void choice(const FieldSpec& f, E, NameTable<E>) {
     if (const auto* t = given(f)) slot(f) = *t;
   }
-  void number(const FieldSpec& f, double) {
-    const std::string* t = given(f);
-    if (!t) return;
-    double v = 0.0;
-    const auto [end, ec] = std::from_chars(t->data(), t->data() + t->size(), v);
-    if (ec != std::errc() || end != t->data() + t->size() || !std::isfinite(v)) {
-      throw InputError("command line", flag_name(f.key), "must be a finite number, got '" + *t + "'");
-    }
-    slot(f) = v;
+  void number(const FieldSpec& f, double) { whole<double>(f, "must be a finite number"); }
+  void integer(const FieldSpec& f, int) { whole<std::int64_t>(f, "must be an integer"); }
+  void robot_count(const FieldSpec& f, const std::optional<int>&) {
+    whole<std::int64_t>(f, "must be an integer");
   }
-  void integer(const FieldSpec& f, int) { signed_integer(f); }
-  void robot_count(const FieldSpec& f, const std::optional<int>&) { signed_integer(f); }
   void seed(const FieldSpec& f, std::uint64_t) {
-    const std::string* t = given(f);
-    if (!t) return;
-    std::uint64_t v = 0;
-    const auto [end, ec] = std::from_chars(t->data(), t->data() + t->size(), v);
-    if (ec != std::errc() || end != t->data() + t->size()) {
-      throw InputError("command line", flag_name(f.key),
-                       "must be a non-negative integer, got '" + *t + "'");
-    }
-    slot(f) = v;
+    whole<std::uint64_t>(f, "must be a non-negative integer");
   }
   void points(const FieldSpec& f, const std::vector<Vec2>&) {
     if (flags_.start.empty()) return;
@@ -130,21 +116,22 @@ class FlagOverlay {
     const auto it = flags_.fields.find(f.key);
     return it == flags_.fields.end() || !it->second ? nullptr : &*it->second;
   }
-  void signed_integer(const FieldSpec& f) {
+  /// The flag's whole text as a T (std::from_chars; a double must also be finite) into the
+  /// overlay, else InputError naming the flag with `fault`.
+  template <class T>
+  void whole(const FieldSpec& f, const char* fault) {
     const std::string* t = given(f);
     if (!t) return;
-    std::int64_t v = 0;
+    T v{};
     const auto [end, ec] = std::from_chars(t->data(), t->data() + t->size(), v);
-    if (ec != std::errc() || end != t->data() + t->size()) {
-      throw InputError("command line", flag_name(f.key), "must be an integer, got '" + *t + "'");
+    bool ok = ec == std::errc() && end == t->data() + t->size();
+    if constexpr (std::is_floating_point_v<T>) ok = ok && std::isfinite(v);
+    if (!ok) {
+      throw InputError("command line", flag_name(f.key), std::string(fault) + ", got '" + *t + "'");
     }
     slot(f) = v;
   }
-  nlohmann::json& slot(const FieldSpec& f) {
-    const std::string key = f.key;
-    const auto dot = key.find('.');
-    return dot == std::string::npos ? j_[key] : j_[key.substr(0, dot)][key.substr(dot + 1)];
-  }
+  nlohmann::json& slot(const FieldSpec& f) { return field_slot(j_, f.key); }
   const RunFlags& flags_;
   nlohmann::json j_ = nlohmann::json::object();
 };

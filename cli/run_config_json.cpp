@@ -163,10 +163,7 @@ class JsonWriter {
   nlohmann::ordered_json result() && { return std::move(j_); }
 
  private:
-  nlohmann::ordered_json& slot(const FieldSpec& f) {
-    const auto [group, key] = split_key(f.key);
-    return group.empty() ? j_[key] : j_[group][key];
-  }
+  nlohmann::ordered_json& slot(const FieldSpec& f) { return field_slot(j_, f.key); }
   nlohmann::ordered_json j_ = nlohmann::ordered_json::object();
 };
 

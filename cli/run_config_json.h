@@ -12,6 +12,15 @@
 
 namespace dcv::cli {
 
+/// The member of a config object that a field key names: `object[key]`, or
+/// `object[group][name]` for a nested key "group.name" (created if absent).
+template <class Json>
+Json& field_slot(Json& object, const std::string& key) {
+  const auto dot = key.find('.');
+  return dot == std::string::npos ? object[key]
+                                  : object[key.substr(0, dot)][key.substr(dot + 1)];
+}
+
 /// Applies the keys of `j` (a JSON object) on top of `config`, refusing values beyond the
 /// limits of docs/run-config.md. `where` names the source (file name) in messages. Does not
 /// call validate().
