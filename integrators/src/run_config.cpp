@@ -65,10 +65,11 @@ std::string number_text(double v) {
   return s.str();
 }
 
-/// validate() as a visitor of run_config_fields.h: the lower bounds of every field.
-class LowerBoundCheck {
+/// validate() as a visitor of run_config_fields.h: every field's upper limit and lower
+/// bound.
+class FieldLimitsCheck {
  public:
-  explicit LowerBoundCheck(const std::string& where) : where_(where) {}
+  explicit FieldLimitsCheck(const std::string& where) : where_(where) {}
   void number(const FieldSpec& f, double v) const {
     check_upper_limit(f, v, where_);
     switch (f.lower) {
@@ -174,7 +175,7 @@ void validate(const RunConfig& c, const std::string& where) {
   require(!c.map.empty(), where, "map", "is required (path of a map file)");
   require(c.strategy != StrategyType::kFallback, where, "strategy",
           "fallback is a robot's mode, not a strategy of a run");
-  LowerBoundCheck check(where);
+  FieldLimitsCheck check(where);
   visit_fields(c, check);
   // Relations between fields.
   if (c.robots && !c.start.empty()) {
