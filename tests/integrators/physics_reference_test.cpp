@@ -4,9 +4,9 @@
 // tolerance the quadrature states. A faster right-hand side that changes the physics fails
 // here; one that only changes rounding passes.
 //
-// The state is bench/closed_loop_bench.cpp's: three robots in four rooms after each sensed
-// along the first metre of its path (r = 2 m, sagitta 1 mm, the main job's quadrature
-// tolerance 1e-4).
+// The state is tests/support/closed_loop_scene.h's, which bench/closed_loop_bench.cpp times:
+// three robots in four rooms after each sensed along the first metre of its path (r = 2 m,
+// sagitta 1 mm, the main job's quadrature tolerance 1e-4).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,39 +14,13 @@
 #include <string>
 #include <vector>
 
-#include "dcv/engine/explored/explored_set.h"
 #include "dcv/engine/strategies/strategy_factory.h"
 #include "dcv/integrators/closed_loop_model.h"
 #include "dcv/integrators/control_settings.h"
-#include "support/library_maps.h"
+#include "support/closed_loop_scene.h"
 
 namespace dcv {
 namespace {
-
-struct Scene {
-  Scene() : indices(test::library_map("four_rooms_15x10")), explored(indices.map()) {
-    const std::vector<Vec2> starts = indices.map().start;  // (2, 2), (13, 2), (7.5, 8.5)
-    const std::vector<Vec2> steps = {{0.05, 0.05}, {-0.05, 0.05}, {0.0, -0.07}};
-    for (int k = 0; k <= 14; ++k) {
-      for (std::size_t i = 0; i < starts.size(); ++i) {
-        explored.add(indices.visibility().limited_visibility_polygon(
-            starts[i] + static_cast<double>(k) * steps[i], 2.0, 1e-3));
-      }
-    }
-    for (std::size_t i = 0; i < starts.size(); ++i) positions.push_back(starts[i] + 14.0 * steps[i]);
-    snapshot = std::make_unique<WorldSnapshot>(
-        WorldSnapshot::from_explored_set(indices, explored, positions));
-  }
-  MapIndices indices;
-  ExploredSet explored;
-  std::vector<Vec2> positions;
-  std::unique_ptr<WorldSnapshot> snapshot;
-};
-
-const Scene& scene() {
-  static const Scene s;
-  return s;
-}
 
 struct Reference {
   Vec2 target;
@@ -55,7 +29,7 @@ struct Reference {
 };
 
 std::vector<Command> commands_of(StrategyType type, std::vector<double>* dxdt = nullptr) {
-  const Scene& s = scene();
+  const test::ClosedLoopScene& s = test::closed_loop_scene();
   RunConfig config;
   config.map = "four_rooms_15x10";
   config.strategy = type;
@@ -126,7 +100,7 @@ TEST(PhysicsReference, CentroidalCommandsWithinTheQuadratureTolerance) {
     EXPECT_NEAR(cs[i].target.x, r.target.x, target_tolerance) << "robot " << i;
     EXPECT_NEAR(cs[i].target.y, r.target.y, target_tolerance) << "robot " << i;
     EXPECT_NEAR(cs[i].objective.H, r.H, 2.0 * config.quadrature.relative * r.H) << "robot " << i;
-    const double step = distance(r.target, scene().positions[i]);
+    const double step = distance(r.target, test::closed_loop_scene().positions[i]);
     ASSERT_GT(step, 10.0 * target_tolerance);
     EXPECT_NEAR(cs[i].heading, r.heading, target_tolerance / step) << "robot " << i;
     expect_velocity(dxdt, i, r.heading, target_tolerance / step);
