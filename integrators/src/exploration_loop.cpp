@@ -42,7 +42,16 @@ ExplorationLoop::ExplorationLoop(const RunConfig& config, const MapIndices& indi
 }
 
 Command ExplorationLoop::command(const WorldView& view, std::size_t i) const {
-  return escape_.command(*strategy_, view, i);
+  std::vector<double> headings(view.robot_count());
+  for (std::size_t k = 0; k < headings.size(); ++k) headings[k] = view.heading(k);
+  if (memo_.positions != view.positions() || memo_.headings != headings) {
+    memo_.positions = view.positions();
+    memo_.headings = std::move(headings);
+    memo_.commands.assign(view.robot_count(), std::nullopt);
+  }
+  std::optional<Command>& c = memo_.commands.at(i);
+  if (!c) c = escape_.command(*strategy_, view, i);
+  return *c;
 }
 
 bool ExplorationLoop::begin_escape(double t) {
@@ -62,6 +71,7 @@ bool ExplorationLoop::begin_escape(double t) {
     }
   }
   escape_.robots = std::move(robots);
+  memo_.clear();
   escape_area_ = explored_.explored_area();
   ++trace_.solver.stall_escapes;
   check_t_ = t;
@@ -89,6 +99,7 @@ void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
 
 void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
   snapshot_.emplace(WorldSnapshot::from_explored_set(indices_, explored_, positions));
+  memo_.clear();
   const std::size_t n = positions.size();
   if (headings_.empty()) headings_.assign(n, 0.0);
   // Fallback/resume switches: shares are frozen between mapping updates, so a share can
@@ -155,6 +166,7 @@ void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
     check_perturbations_ = 0;
     stall_kicks_ = 0;
   }
+  memo_.clear();  // the escape may have ended above
 }
 
 std::vector<std::size_t> ExplorationLoop::stall_kick(double t) {

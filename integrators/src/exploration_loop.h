@@ -24,6 +24,9 @@ class ExplorationLoop {
   const MapIndices& indices() const { return indices_; }
   const Strategy& strategy() const { return *strategy_; }
   /// Robot i's command: the run's strategy, or MinDist while robot i escapes a stall.
+  /// Commands are remembered for the current snapshot and the view's positions and headings
+  /// (a discrete run samples the trace and then steps from the same state; see
+  /// CommandMemo): a repeated request returns the same Command without recomputing it.
   Command command(const WorldView& view, std::size_t i) const;
   /// The robots escaping a stall, for the closed-loop model of the current snapshot.
   const EscapeCommands& escape_commands() const { return escape_; }
@@ -88,6 +91,17 @@ class ExplorationLoop {
   static constexpr int kStallKicks = 3;
 
  private:
+  /// The commands at one state of one snapshot: `positions` and `headings` are the view's,
+  /// `commands[i]` robot i's if computed. Cleared by rebuild() and begin_escape(), the
+  /// only places where the snapshot or the law of a robot changes. The strategies are pure
+  /// functions of (snapshot, view, i), so a remembered command is the one a new call would
+  /// compute, bit for bit.
+  struct CommandMemo {
+    std::vector<Vec2> positions;
+    std::vector<double> headings;
+    std::vector<std::optional<Command>> commands;
+    void clear() { positions.clear(), headings.clear(), commands.clear(); }
+  };
 
   const RunConfig& config_;
   const MapIndices& indices_;
@@ -112,6 +126,7 @@ class ExplorationLoop {
   std::vector<Vec2> check_positions_;
   int check_perturbations_ = 0;
   int stall_kicks_ = 0;  ///< stall_kick() calls since the last progress
+  mutable CommandMemo memo_;
 };
 
 }  // namespace dcv::detail

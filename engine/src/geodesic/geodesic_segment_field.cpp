@@ -262,6 +262,7 @@ SegmentDistanceField::Near SegmentDistanceField::near(Vec2 center, double radius
   // coordinates ≤ 1e6 m) only adds candidates.
   constexpr double kMargin = 1e-6;
   const double bound = nearest.length + 2.0 * radius + kMargin;
+  std::vector<std::pair<double, int>> by_distance;  // (|c − σ|, σ)
   int stack[64];
   int top = 0;
   stack[top++] = 0;
@@ -271,25 +272,38 @@ SegmentDistanceField::Near SegmentDistanceField::near(Vec2 center, double radius
     if (b.left < 0) {
       for (int k = b.first; k < b.first + b.count; ++k) {
         const int seg = order_[k];
-        if (length(center, nearest_on_segment(center, segments_[seg].a, segments_[seg].b)) <= bound) {
-          n.candidates_.push_back(seg);
-        }
+        const double l =
+            length(center, nearest_on_segment(center, segments_[seg].a, segments_[seg].b));
+        if (l <= bound) by_distance.push_back({l, seg});
       }
       continue;
     }
     stack[top++] = b.left;
     stack[top++] = b.right;
   }
+  // Nearest to the centre first: a query at distance δ from the centre can stop at the first
+  // candidate σ with |c − σ| − δ above the best distance found (|q − σ| ≥ |c − σ| − δ).
+  std::sort(by_distance.begin(), by_distance.end());
+  for (const auto& [l, seg] : by_distance) {
+    n.candidates_.push_back(seg);
+    n.lower_.push_back(l - kMargin);
+  }
   return n;
 }
 
 double SegmentDistanceField::Near::distance(Vec2 q) const {
-  if (candidates_.empty() || !(length(q, center_) <= radius_)) return field_->distance(q);
+  const double delta = length(q, center_);
+  if (candidates_.empty() || !(delta <= radius_)) return field_->distance(q);
   // The Euclidean-nearest candidate by squared length (√ is monotone: the same minimum).
+  // lower_[k] = |c − σ_k| − margin bounds |q − σ_k| + δ from below, up to rounding far
+  // below the margin (see near()), so the scan may stop once lower_[k] − δ exceeds √best.
   double best = kInf;
   Vec2 point{};
   int segment = -1;
-  for (const int seg : candidates_) {
+  for (std::size_t k = 0; k < candidates_.size(); ++k) {
+    const double gap = lower_[k] - delta;
+    if (gap > 0.0 && gap * gap > best) break;
+    const int seg = candidates_[k];
     const Vec2 y = nearest_on_segment(q, field_->segments_[seg].a, field_->segments_[seg].b);
     const double dx = q.x - y.x, dy = q.y - y.y;
     const double l2 = dx * dx + dy * dy;

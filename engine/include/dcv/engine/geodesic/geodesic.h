@@ -141,7 +141,8 @@ class SegmentDistanceField {
     const SegmentDistanceField* field_ = nullptr;
     Vec2 center_{};
     double radius_ = 0.0;
-    std::vector<int> candidates_;
+    std::vector<int> candidates_;  ///< nearest to center_ first
+    std::vector<double> lower_;    ///< per candidate: its distance to center_ − a margin
   };
   Near near(Vec2 center, double radius) const;
 
