@@ -1,5 +1,6 @@
 add_library(dcv_integrators
   src/cvode_integrator.cpp
+  src/runge_kutta_integrator.cpp
   src/run_config.cpp
   src/trace.cpp
   src/control_settings.cpp

@@ -66,6 +66,7 @@ dcv_add_test_suite(dcv_engine_tests LABEL unit TIMEOUT 120
 dcv_add_test_suite(dcv_integrators_tests LABEL scenario TIMEOUT 300
   SOURCES
     integrators/cvode_integrator_test.cpp
+    integrators/runge_kutta_integrator_test.cpp
     integrators/admissible_move_test.cpp
     integrators/exploration_test.cpp
     integrators/dynamics_test.cpp

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "dcv/integrators/cvode_integrator.h"
+#include "dcv/integrators/runge_kutta_integrator.h"
 #include "exploration_loop.h"
 
 namespace dcv {
@@ -114,6 +115,30 @@ EulerStreak euler_streak(const ClosedLoopModel& model, const detail::Exploration
   return s;
 }
 
+/// The integrator of config.solver.integrator (docs/time-integration.md, "Choice of
+/// integrator"). Every step ends in a mapping update and a re-initialisation: with the
+/// solver's own estimate each segment would restart from a tiny step and the steps would
+/// never grow, so each segment starts at max_step and the error test shrinks it where needed.
+/// The Runge–Kutta steps are also bounded by the time the fastest robot needs for one
+/// mapping spacing, so that no step uses a snapshot older than one mapping spacing of travel
+/// (CVODE's restarted first-order steps stay far below that bound anyway).
+std::unique_ptr<StepIntegrator> make_integrator(const RunConfig& config, const OdeSystem& system,
+                                                double t, const std::vector<double>& x) {
+  const CvodeOptions& c = config.solver.cvode;
+  if (config.solver.integrator == IntegratorKind::kCvode) {
+    CvodeOptions options = c;
+    options.initial_step = c.max_step;
+    return std::make_unique<CvodeIntegrator>(system, t, x, options);
+  }
+  RungeKuttaOptions options;
+  options.relative_tolerance = c.relative_tolerance;
+  options.absolute_tolerance = c.absolute_tolerance;
+  const double spacing_time = config.solver.mapping_spacing / control_settings(config).speed_bound();
+  options.max_step = std::min(c.max_step, std::max(config.solver.min_step, spacing_time));
+  options.initial_step = options.max_step;
+  return std::make_unique<RungeKuttaIntegrator>(system, t, x, options);
+}
+
 /// The separatrix event's threshold: the configured one for the exploration strategies; −1
 /// (the measure is ≥ 0, so g ≥ 1 never crosses) for static coverage, whose equilibria are
 /// the goal (section 3.1) and must not be perturbed.
@@ -166,12 +191,8 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     auto model = model_of_snapshot();
     SegmentedSystem system(model->dimension());
     system.use(model.get());
-    CvodeOptions options = config.solver.cvode;
-    // Every step ends in a mapping update and a re-initialisation: with CVODE's own
-    // estimate each segment would restart from a tiny step and the steps would never grow.
-    // Start each segment at max_step; the error test shrinks it where needed.
-    options.initial_step = config.solver.cvode.max_step;
-    CvodeIntegrator integrator(system, t, x, options);
+    const std::unique_ptr<StepIntegrator> solver = make_integrator(config, system, t, x);
+    StepIntegrator& integrator = *solver;
     // The end of a segment at t_end with the state x: the mapping update at the robots'
     // positions, the seeded perturbation of the robots whose separatrix event fired, the
     // headings, the new snapshot and its model, and CVODE restarted with `initial_step`.

@@ -41,6 +41,10 @@ constexpr Names<HeadingSearchMode, 2> kHeadingSearches{{
     {HeadingSearchMode::kLocal, "local"},
     {HeadingSearchMode::kGlobal, "global"},
 }};
+constexpr Names<IntegratorKind, 2> kIntegrators{{
+    {IntegratorKind::kCvode, "cvode"},
+    {IntegratorKind::kRungeKutta23, "rk23"},
+}};
 constexpr Names<StallEscape, 2> kStallEscapes{{
     {StallEscape::kNearestFrontier, "nearest-frontier"},
     {StallEscape::kNone, "none"},
@@ -117,6 +121,7 @@ NameTable<TimeMode> time_mode_names() { return kTimeModes; }
 NameTable<FrontierDensityKind> density_names() { return kDensities; }
 NameTable<HeadingSearchMode> heading_search_names() { return kHeadingSearches; }
 NameTable<StallEscape> stall_escape_names() { return kStallEscapes; }
+NameTable<IntegratorKind> integrator_names() { return kIntegrators; }
 
 const char* to_string(StrategyType v) {
   return v == StrategyType::kFallback ? "fallback" : name_of(strategy_names(), v);
@@ -126,6 +131,7 @@ const char* to_string(TimeMode v) { return name_of(time_mode_names(), v); }
 const char* to_string(FrontierDensityKind v) { return name_of(density_names(), v); }
 const char* to_string(HeadingSearchMode v) { return name_of(heading_search_names(), v); }
 const char* to_string(StallEscape v) { return name_of(stall_escape_names(), v); }
+const char* to_string(IntegratorKind v) { return name_of(integrator_names(), v); }
 
 StrategyParameters strategy_parameters(const RunConfig& c) {
   StrategyParameters p;

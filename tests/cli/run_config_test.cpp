@@ -166,7 +166,7 @@ TEST(RunConfigJson, DocsListEveryKey) {
       EXPECT_NE(doc.str().find("`" + key + "`"), std::string::npos) << key;
     }
   }
-  EXPECT_EQ(keys, 38);
+  EXPECT_EQ(keys, 39);
 }
 
 TEST(RunConfigJson, GroupsMustBeObjectsAndChoicesListTheirNames) {

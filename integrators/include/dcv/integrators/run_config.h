@@ -40,7 +40,17 @@ enum class StallEscape {
 /// explored set frozen between mapping updates, sensing every `mapping_spacing`); the solver
 /// restarts after every mapping update, so tighter values mostly buy tiny first-order steps
 /// (docs/time-integration.md). Each segment starts with a step of cvode.max_step.
+/// The solver between mapping updates in continuous time (docs/time-integration.md,
+/// "Choice of integrator").
+enum class IntegratorKind {
+  kCvode,         ///< CVODE's Adams method with fixed-point iteration, cvode_integrator.h
+  kRungeKutta23,  ///< Bogacki–Shampine 3(2), runge_kutta_integrator.h
+};
+
 struct SolverConfig {
+  IntegratorKind integrator = IntegratorKind::kRungeKutta23;
+  /// The tolerances and the largest step of either integrator (the CVODE names are kept:
+  /// the error test of both is a weighted RMS norm with these weights).
   CvodeOptions cvode{.relative_tolerance = 1e-4, .absolute_tolerance = 1e-5, .max_step = 0.5};
   double mapping_spacing = 0.05;     ///< m; sensing samples along a step's path
   /// s; below this CVODE step length the run takes explicit Euler steps of this length
@@ -105,6 +115,7 @@ const char* to_string(TimeMode);
 const char* to_string(FrontierDensityKind);
 const char* to_string(HeadingSearchMode);
 const char* to_string(StallEscape);
+const char* to_string(IntegratorKind);
 
 /// Checks every value (σ > 0, ranges > 0, ε ≥ 0, N ≥ 1, tolerances > 0, ...: the lower
 /// bounds of run_config_fields.h) and the relations between fields. Throws

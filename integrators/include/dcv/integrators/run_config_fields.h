@@ -65,6 +65,7 @@ NameTable<TimeMode> time_mode_names();
 NameTable<FrontierDensityKind> density_names();
 NameTable<HeadingSearchMode> heading_search_names();
 NameTable<StallEscape> stall_escape_names();
+NameTable<IntegratorKind> integrator_names();
 
 /// The value named `name` in the table, or empty.
 template <class E>
@@ -124,16 +125,18 @@ void visit_fields(Config& c, Visitor& v) {
   v.number({"sample_spacing", "Time between trace samples [s or iterations]", kTime,
             kPositive},
            c.sample_spacing);
-  v.number({"solver.relative_tolerance", "CVODE relative tolerance", kTolerance, kPositive},
+  v.choice({"solver.integrator", "Continuous-time integrator"}, c.solver.integrator,
+           integrator_names());
+  v.number({"solver.relative_tolerance", "Integrator relative tolerance", kTolerance, kPositive},
            c.solver.cvode.relative_tolerance);
-  v.number({"solver.absolute_tolerance", "CVODE absolute tolerance [m, rad]", kLength,
+  v.number({"solver.absolute_tolerance", "Integrator absolute tolerance [m, rad]", kLength,
             kPositive},
            c.solver.cvode.absolute_tolerance);
-  v.number({"solver.max_step", "Longest CVODE step [s]", kTime, kPositive},
+  v.number({"solver.max_step", "Longest integrator step [s]", kTime, kPositive},
            c.solver.cvode.max_step);
   v.number({"solver.mapping_spacing", "Path between sensing samples [m]", kLength, kPositive},
            c.solver.mapping_spacing);
-  v.number({"solver.min_step", "Explicit steps below this CVODE step [s]", kTime, kPositive},
+  v.number({"solver.min_step", "Explicit steps below this integrator step [s]", kTime, kPositive},
            c.solver.min_step);
   v.number({"quadrature.relative_tolerance", "Cubature relative tolerance", kTolerance,
             kPositive},
