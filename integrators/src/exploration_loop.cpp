@@ -86,15 +86,24 @@ void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
   // 90 % of its time there). Sensed points along a path are then ≤ 1.01·mapping_spacing apart.
   const double skip = 0.01 * config_.solver.mapping_spacing;
   if (last_sensed_.size() != positions.size()) last_sensed_.assign(positions.size(), std::nullopt);
+  // Without an observer the robots' polygons of this instant go in as one batch
+  // (ExploredSet::add_all: the same set, each tile's frontier recomputed once).
+  std::vector<Ring> batch;
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const Vec2 p = positions[i];
     if (last_sensed_[i] && distance(*last_sensed_[i], p) < skip) continue;
-    explored_.add(indices_.visibility().limited_visibility_polygon(p, config_.sensing_range,
-                                                                   config_.sagitta));
+    Ring sensed = indices_.visibility().limited_visibility_polygon(p, config_.sensing_range,
+                                                                   config_.sagitta);
     last_sensed_[i] = p;
     ++trace_.solver.mapping_updates;
-    if (observer_) observer_(MappingUpdate{t, i, p, explored_});
+    if (!observer_) {
+      batch.push_back(std::move(sensed));
+      continue;
+    }
+    explored_.add(sensed);
+    observer_(MappingUpdate{t, i, p, explored_});
   }
+  if (!batch.empty()) explored_.add_all(batch);
 }
 
 void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {

@@ -324,28 +324,40 @@ ExploredSet& ExploredSet::operator=(const ExploredSet& other) {
 ExploredSet::ExploredSet(ExploredSet&&) noexcept = default;
 ExploredSet& ExploredSet::operator=(ExploredSet&&) noexcept = default;
 
-void ExploredSet::add(const Ring& sensed) {
+void ExploredSet::add(const Ring& sensed) { add_all({sensed}); }
+
+void ExploredSet::add_all(const std::vector<Ring>& sensed) {
   Impl& m = *impl_;
-  const explored::PushedPolygon pushed =
-      explored::pushed_polygon(sensed, *m.classifier, m.eta, *m.lattice);
-  const std::size_t ix0 = m.tile_index(pushed.lo.x - m.overlap, m.xs);
-  const std::size_t ix1 = m.tile_index(pushed.hi.x + m.overlap, m.xs);
-  const std::size_t iy0 = m.tile_index(pushed.lo.y - m.overlap, m.ys);
-  const std::size_t iy1 = m.tile_index(pushed.hi.y + m.overlap, m.ys);
-  for (std::size_t iy = iy0; iy <= iy1; ++iy) {
-    for (std::size_t ix = ix0; ix <= ix1; ++ix) {
-      Tile& t = m.tiles[iy * m.nx + ix];
-      if (t.kind == TileKind::kAllBlocked) continue;
-      const cl::Paths piece = explored::intersection_of(
-          explored::translated(pushed.paths, pushed.origin.X - t.origin.X,
-                               pushed.origin.Y - t.origin.Y),
-          {t.expanded});
-      if (piece.empty()) continue;
-      t.u = explored::union_of(t.u, piece, *m.lattice);
-      m.refresh(t);
-    }
+  std::vector<explored::PushedPolygon> pushed;
+  pushed.reserve(sensed.size());
+  // Every ring is checked (and may throw) before the set changes.
+  for (const Ring& ring : sensed) {
+    pushed.push_back(explored::pushed_polygon(ring, *m.classifier, m.eta, *m.lattice));
   }
-  ++m.updates;
+  std::vector<std::size_t> touched;
+  for (const explored::PushedPolygon& p : pushed) {
+    const std::size_t ix0 = m.tile_index(p.lo.x - m.overlap, m.xs);
+    const std::size_t ix1 = m.tile_index(p.hi.x + m.overlap, m.xs);
+    const std::size_t iy0 = m.tile_index(p.lo.y - m.overlap, m.ys);
+    const std::size_t iy1 = m.tile_index(p.hi.y + m.overlap, m.ys);
+    for (std::size_t iy = iy0; iy <= iy1; ++iy) {
+      for (std::size_t ix = ix0; ix <= ix1; ++ix) {
+        const std::size_t k = iy * m.nx + ix;
+        Tile& t = m.tiles[k];
+        if (t.kind == TileKind::kAllBlocked) continue;
+        const cl::Paths piece = explored::intersection_of(
+            explored::translated(p.paths, p.origin.X - t.origin.X, p.origin.Y - t.origin.Y),
+            {t.expanded});
+        if (piece.empty()) continue;
+        t.u = explored::union_of(t.u, piece, *m.lattice);
+        touched.push_back(k);
+      }
+    }
+    ++m.updates;
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  for (const std::size_t k : touched) m.refresh(m.tiles[k]);
 }
 
 double ExploredSet::explored_area() const {

@@ -85,6 +85,11 @@ class ExploredSet {
   /// \throws std::invalid_argument if `sensed` has < 3 vertices, a non-finite coordinate,
   /// or non-positive signed area.
   void add(const Ring& sensed);
+  /// add() of every ring in order, with each touched tile's derived data (area, frontier,
+  /// point location) recomputed once at the end instead of after every ring: the same set
+  /// as the sequence of add() calls (the same unions in the same order), cheaper when the
+  /// rings overlap the same tiles (the robots' sensing at one instant, a path's samples).
+  void add_all(const std::vector<Ring>& sensed);
 
   /// |S|, m² (numerical: double-precision polygon areas, relative error ~1e-12).
   double explored_area() const;
