@@ -173,13 +173,23 @@ bool SegmentVisibility::visible(Vec2 p, Vec2 q) const {
     if (o4 == 0 && strictly_between(a, q, b) && o3 < 0) return true;
     return false;
   };
+  // The edge that blocked this thread's last hidden query of this map is tried first: the
+  // hidden candidates of one distance query (and of the next, nearby, query) are mostly
+  // behind the same wall. blocks(e) is the walk's own exact test, and an edge it accepts
+  // meets [p, q], so the answer is the walk's.
+  thread_local const SegmentVisibility* last_map = nullptr;
+  thread_local int last_blocker = -1;
+  if (last_map == this && last_blocker >= 0 && blocks(last_blocker)) return false;
   bool blocked = false;
+  int blocker = -1;
   for_cells_along(p, q, 0, [&](int cell) {
     for (int k = cell_start_[cell]; !blocked && k < cell_start_[cell + 1]; ++k) {
       blocked = blocks(cell_edges_[k]);
+      if (blocked) blocker = cell_edges_[k];
     }
     return blocked;
   });
+  if (blocked) last_map = this, last_blocker = blocker;
   return !blocked;
 }
 
