@@ -15,3 +15,4 @@ dcv_add_benchmark(frontier_centroid)
 dcv_add_benchmark(closed_loop dcv::integrators)  # one right-hand side of the closed loop
 # Its state is the one of tests/support/closed_loop_scene.h (shared with PhysicsReference.*).
 target_include_directories(dcv_bench_closed_loop PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+dcv_add_benchmark(map_size dcv::integrators)  # a discrete iteration against the map's size
