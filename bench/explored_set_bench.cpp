@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "dcv/engine/explored/explored_set.h"
+#include "dcv/engine/strategies/world_snapshot.h"
 #include "dcv/maps/generated_maps.h"
 
 namespace {
@@ -204,6 +205,38 @@ BENCHMARK(BM_Update)
     ->ArgsProduct({{0, 1}, {10, 1000}})
     ->UseManualTime()
     ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMicrosecond);
+
+/// A snapshot rebuild after k updates (WorldSnapshot::from_explored_set: the set shared or
+/// copied, the frontier extracted and split into three robots' shares), for k = 10 and
+/// 1000: does it stay flat as the run goes on? The robots sit at the last three sensing
+/// points of the path; the shares' distance fields are built lazily, on first use, and are
+/// not part of it.
+void BM_SnapshotRebuild(benchmark::State& state) {
+  const Scenario& sc = scenario(static_cast<int>(state.range(0)));
+  const auto k = static_cast<std::size_t>(state.range(1));
+  static const dcv::MapIndices* indices[2] = {nullptr, nullptr};
+  const auto id = static_cast<std::size_t>(state.range(0));
+  if (!indices[id]) indices[id] = new dcv::MapIndices(sc.map);
+  ExploredSet set(sc.map);
+  for (std::size_t j = 0; j < k; ++j) set.add(sc.sensed[j]);
+  // The sensing points: the centroids of the last three sensed polygons.
+  std::vector<Vec2> robots;
+  for (std::size_t j = k - 3; j < k; ++j) {
+    Vec2 c{0, 0};
+    for (Vec2 v : sc.sensed[j]) c = c + v;
+    robots.push_back((1.0 / static_cast<double>(sc.sensed[j].size())) * c);
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(dcv::WorldSnapshot::from_explored_set(*indices[id], set, robots));
+  }
+  state.counters["frontier_polylines"] = static_cast<double>(set.frontier().size());
+  state.SetLabel(state.range(0) == 0 ? "convex_15x10" : "obstacle_field");
+}
+BENCHMARK(BM_SnapshotRebuild)
+    ->ArgsProduct({{0, 1}, {10, 1000}})
+    ->Repetitions(3)
     ->ReportAggregatesOnly(true)
     ->Unit(benchmark::kMicrosecond);
 

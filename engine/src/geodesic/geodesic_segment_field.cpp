@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "geodesic/geodesic_impl.h"
 
@@ -37,9 +38,23 @@ struct Entry {
   int node;
   int box;
   bool nearest;
+  int node_box = -1;  ///< ≥ 0: a box of the reflex-vertex hierarchy (`length` a lower bound)
 };
+/// Heap order: shortest first; at equal length the boxes first (so every candidate of that
+/// length is in the heap before one is taken), then the candidates by (point, vertex,
+/// segment), largest first: an exact tie (a robot on a symmetry axis of the map) has one
+/// answer, whatever the heap's layout (the largest point is the one the all-vertices heap
+/// of earlier versions gave on the four-room map's axis).
 struct Later {
-  bool operator()(const Entry& a, const Entry& b) const { return a.length > b.length; }
+  bool operator()(const Entry& a, const Entry& b) const {
+    if (a.length != b.length) return a.length > b.length;
+    const bool a_box = a.box >= 0 || a.node_box >= 0;
+    const bool b_box = b.box >= 0 || b.node_box >= 0;
+    if (a_box != b_box) return b_box;
+    if (a_box) return std::tie(a.box, a.node_box) > std::tie(b.box, b.node_box);
+    return std::tie(a.point.x, a.point.y, a.node, a.segment) <
+           std::tie(b.point.x, b.point.y, b.node, b.segment);
+  }
 };
 
 /// Builds the hierarchy over `order[first, first + count)` by median splits along the
@@ -95,14 +110,17 @@ SegmentDistance SegmentDistanceField::nearest_accepted(Vec2 x, bool with_nodes,
                                                        Accept&& accept, double cutoff) const {
   const GeodesicMap::Impl& m = map_->impl();
   std::vector<Entry> heap;
-  heap.reserve(64 + (with_nodes ? m.n : 0));
+  heap.reserve(64);
   if (!boxes_.empty()) heap.push_back({box_distance(boxes_[0], x), {}, -1, -1, 0, false});
-  if (with_nodes) {
-    for (int v = 0; v < m.n; ++v) {
-      if (node_distance_[v] < kInf) {
-        heap.push_back({node_distance_[v] + length(x, m.nodes[v]), m.nodes[v], -1, v, -1, false});
-      }
-    }
+  // The reflex vertices come in through their hierarchy, box by box, cheapest bound first.
+  const auto node_bound = [&](int b) {
+    const NodeBox& nb = node_boxes_[b];
+    const double dx = std::max({nb.lo.x - x.x, 0.0, x.x - nb.hi.x});
+    const double dy = std::max({nb.lo.y - x.y, 0.0, x.y - nb.hi.y});
+    return nb.min_distance + std::sqrt(dx * dx + dy * dy);
+  };
+  if (with_nodes && !node_boxes_.empty()) {
+    heap.push_back({node_bound(0), {}, -1, -1, -1, false, 0});
   }
   std::make_heap(heap.begin(), heap.end(), Later{});
   const auto push = [&heap](const Entry& e) {
@@ -114,6 +132,19 @@ SegmentDistance SegmentDistanceField::nearest_accepted(Vec2 x, bool with_nodes,
     const Entry e = heap.back();
     heap.pop_back();
     if (e.length > cutoff) break;  // every remaining entry is at least as long
+    if (e.node_box >= 0) {
+      const NodeBox& nb = node_boxes_[e.node_box];
+      if (nb.left < 0) {
+        for (int k = nb.first; k < nb.first + nb.count; ++k) {
+          const int v = node_order_[k];
+          push({node_distance_[v] + length(x, m.nodes[v]), m.nodes[v], -1, v, -1, false});
+        }
+      } else {
+        push({node_bound(nb.left), {}, -1, -1, -1, false, nb.left});
+        push({node_bound(nb.right), {}, -1, -1, -1, false, nb.right});
+      }
+      continue;
+    }
     if (e.box >= 0) {
       const BoxNode& b = boxes_[e.box];
       if (b.left < 0) {
@@ -192,6 +223,49 @@ SegmentDistanceField::SegmentDistanceField(const GeodesicMap& map, std::vector<S
       }
     }
   }
+  for (int v = 0; v < m.n; ++v) {
+    if (node_distance_[v] < kInf) node_order_.push_back(v);
+  }
+  if (!node_order_.empty()) {
+    node_boxes_.reserve(2 * node_order_.size() / kLeafSize + 2);
+    build_node_boxes(0, static_cast<int>(node_order_.size()));
+  }
+}
+
+/// The reflex-vertex hierarchy over node_order_[first, first + count): median splits along
+/// the longer side of the box, as for the segments; returns the node index.
+int SegmentDistanceField::build_node_boxes(int first, int count) {
+  const GeodesicMap::Impl& m = map_->impl();
+  NodeBox node;
+  node.lo = {kInf, kInf};
+  node.hi = {-kInf, -kInf};
+  node.min_distance = kInf;
+  for (int k = first; k < first + count; ++k) {
+    const int v = node_order_[k];
+    const Vec2 p = m.nodes[v];
+    node.lo = {std::min(node.lo.x, p.x), std::min(node.lo.y, p.y)};
+    node.hi = {std::max(node.hi.x, p.x), std::max(node.hi.y, p.y)};
+    node.min_distance = std::min(node.min_distance, node_distance_[v]);
+  }
+  node.first = first;
+  node.count = count;
+  const int index = static_cast<int>(node_boxes_.size());
+  node_boxes_.push_back(node);
+  if (count <= kLeafSize) return index;
+  const bool split_x = node.hi.x - node.lo.x >= node.hi.y - node.lo.y;
+  const int half = count / 2;
+  // Ties broken by index: the hierarchy, and so every query, is deterministic.
+  std::nth_element(node_order_.begin() + first, node_order_.begin() + first + half,
+                   node_order_.begin() + first + count, [&](int a, int b) {
+                     const double ka = split_x ? m.nodes[a].x : m.nodes[a].y;
+                     const double kb = split_x ? m.nodes[b].x : m.nodes[b].y;
+                     return ka < kb || (ka == kb && a < b);
+                   });
+  const int left = build_node_boxes(first, half);
+  const int right = build_node_boxes(first + half, count - half);
+  node_boxes_[index].left = left;
+  node_boxes_[index].right = right;
+  return index;
 }
 
 /// The Euclidean-nearest point of the segments to x (depth-first branch and bound over
