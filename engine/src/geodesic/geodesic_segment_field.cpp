@@ -324,11 +324,13 @@ SegmentDistance SegmentDistanceField::from_nearest(Vec2 q, const Straight& neare
   });
 }
 
-SegmentDistanceField::Near SegmentDistanceField::near(Vec2 center, double radius) const {
+SegmentDistanceField::Near SegmentDistanceField::near(Vec2 center, double radius,
+                                                      double clear) const {
   Near n;
   n.field_ = this;
   n.center_ = center;
   n.radius_ = radius;
+  n.clear_ = std::isfinite(clear) && clear > 0.0 ? clear : 0.0;
   const Straight nearest = nearest_straight(center);
   if (nearest.segment < 0 || !std::isfinite(radius) || !(radius >= 0.0)) return n;
   // For |q − c| ≤ R the nearest segment is within D + R of q, and a segment farther than
@@ -383,6 +385,8 @@ double SegmentDistanceField::Near::distance(Vec2 q) const {
     const double l2 = dx * dx + dy * dy;
     if (l2 < best) best = l2, point = y, segment = seg;
   }
+  // Both ends in the wall-free disk: visible, the answer of from_nearest's fast path.
+  if (segment >= 0 && delta < clear_ && length(point, center_) < clear_) return std::sqrt(best);
   return field_->from_nearest(q, Straight{std::sqrt(best), point, segment}).distance;
 }
 

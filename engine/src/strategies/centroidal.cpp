@@ -69,8 +69,11 @@ Command CentroidalDisCoverage::do_command(const WorldView& view, std::size_t i) 
   if (!has_reachable_share(view, i)) return fallback_command(view, i, parameters_);
   // Every point of the integration domain is within r̄ of the robot: the distance queries
   // of the density scan only the frontier segments that can be nearest there.
-  const SegmentDistanceField::Near field =
-      snapshot.share_field(i).near(view.position(i), parameters_.integration_range);
+  // The wall-free disk around the robot spares visibility tests: dist(p, ∂Q) in double has
+  // a relative error ~1e-16, far inside the margin of 1e-9.
+  const double clear = (1.0 - 1e-9) * view.indices().contracted().boundary_distance(view.position(i));
+  const SegmentDistanceField::Near field = snapshot.share_field(i).near(
+      view.position(i), parameters_.integration_range, clear);
   const DistanceFunction distance = [&field](Vec2 q) { return field.distance(q); };
   const StarDomain domain = centroidal_domain(view, i, parameters_.integration_range, parameters_);
   Command c;

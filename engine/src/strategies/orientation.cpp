@@ -69,11 +69,11 @@ class NodeTransform {
 };
 
 template <class F>
-double golden_section_max(const F& h, double a, double b) {
+double golden_section_max(const F& h, double a, double b, double tolerance = kGoldenTolerance) {
   const double g = (std::sqrt(5.0) - 1.0) / 2.0;
   double c = b - g * (b - a), d = a + g * (b - a);
   double hc = h(c), hd = h(d);
-  while (b - a > kGoldenTolerance) {
+  while (b - a > tolerance) {
     if (hc >= hd) {
       b = d, d = c, hd = hc;
       c = b - g * (b - a), hc = h(c);
@@ -98,6 +98,45 @@ double polish(const D& dh, double x, double w) {
     (dh(m) > 0 ? a : b) = m;
   }
   return 0.5 * (a + b);
+}
+
+/// The root of H' in [lo, hi] with H'(lo) > 0 > H'(hi), to 1e-13 rad: Newton's steps on
+/// H' with H'' (quadratic convergence, ~4 steps from a bracket of 4e-3 rad), a bisection
+/// wherever a step would leave the bracket or H'' ≥ 0. `slope(δ, &curvature)` returns H'.
+template <class S>
+double newton_on_slope(const S& slope, double lo, double hi) {
+  double x = 0.5 * (lo + hi);
+  for (int k = 0; k < 200 && hi - lo > 1e-13; ++k) {
+    double curvature = 0.0;
+    const double g = slope(x, &curvature);
+    if (g > 0) {
+      lo = x;
+    } else if (g < 0) {
+      hi = x;
+    } else {
+      return x;
+    }
+    double next = x - g / curvature;
+    if (!(curvature < 0.0) || !(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - x) <= 1e-14) return next;
+    x = next;
+  }
+  return 0.5 * (lo + hi);
+}
+
+/// A local maximiser of H in [a, b] (H unimodal there): golden section to 1e-3 rad, then
+/// Newton on H' in a window of ±2e-3 rad around it when H' changes sign from + to − there —
+/// the same root as golden section to 1e-10 polished by bisection on H' (the earlier
+/// method; still the path when the window has no such sign change), in a third of the
+/// evaluations of H.
+template <class F, class D, class S>
+double maximise(const F& h, const D& dh, const S& slope, double a, double b) {
+  constexpr double kCoarse = 1e-3, kWindow = 2e-3;
+  const double x = golden_section_max(h, a, b, kCoarse);
+  if (dh(x - kWindow) > 0 && dh(x + kWindow) < 0) {
+    return newton_on_slope(slope, x - kWindow, x + kWindow);
+  }
+  return polish(dh, golden_section_max(h, a, b), 1e-6);
 }
 
 }  // namespace
@@ -153,6 +192,20 @@ double HeadingObjective::derivative(double delta) const {
   return sum;
 }
 
+double HeadingObjective::slope(double delta, double* curvature) const {
+  const double inv_theta_sq = 1.0 / (theta_ * theta_);
+  const double inv = 0.5 * inv_theta_sq;
+  double first = 0, second = 0;
+  for (std::size_t k = 0; k < weight_.size(); ++k) {
+    const double a = wrap_angle(direction_[k] - delta);
+    const double e = weight_[k] * std::exp(-a * a * inv);
+    first += e * a * inv_theta_sq;
+    second += e * (a * a * inv_theta_sq - 1.0) * inv_theta_sq;
+  }
+  if (curvature) *curvature = second;
+  return first;
+}
+
 double HeadingObjective::local_maximum(double delta0) const {
   const auto h = [this](double d) { return value(d); };
   const double step = std::min(theta_ / 4.0, 0.1);
@@ -171,7 +224,8 @@ double HeadingObjective::local_maximum(double delta0) const {
     if (h_next < h_prev) {
       const double a = std::min(prev - s * step, next), b = std::max(prev - s * step, next);
       const auto dh = [this](double d) { return derivative(d); };
-      return wrap_angle(polish(dh, golden_section_max(h, a, b), 1e-6));
+      const auto sl = [this](double d, double* c) { return slope(d, c); };
+      return wrap_angle(maximise(h, dh, sl, a, b));
     }
     prev = next, h_prev = h_next;
   }
@@ -189,7 +243,8 @@ double HeadingObjective::global_maximum() const {
   }
   const auto h = [this](double d) { return value(d); };
   const auto dh = [this](double d) { return derivative(d); };
-  return wrap_angle(polish(dh, golden_section_max(h, best - step, best + step), 1e-6));
+  const auto sl = [this](double d, double* c) { return slope(d, c); };
+  return wrap_angle(maximise(h, dh, sl, best - step, best + step));
 }
 
 OrientationDisCoverage::OrientationDisCoverage(StrategyParameters parameters)

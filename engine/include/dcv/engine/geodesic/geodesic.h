@@ -143,8 +143,13 @@ class SegmentDistanceField {
     double radius_ = 0.0;
     std::vector<int> candidates_;  ///< nearest to center_ first
     std::vector<double> lower_;    ///< per candidate: its distance to center_ − a margin
+    double clear_ = 0.0;           ///< the open disk B(center_, clear_) holds no wall
   };
-  Near near(Vec2 center, double radius) const;
+  /// `clear`: a radius such that the open disk B(center, clear) contains no point of ∂Q
+  /// (e.g. ContractedVisibility::boundary_distance(center) shrunk by its rounding margin;
+  /// 0 if unknown). A query point and a nearest segment point both inside that disk see
+  /// each other (the disk is convex and free), which spares the exact visibility test.
+  Near near(Vec2 center, double radius, double clear = 0.0) const;
 
   /// Node of the static bounding-box hierarchy over the segments that lets a query visit
   /// the segments nearest first instead of scanning them all (leaf: `left` < 0, segments

@@ -24,12 +24,16 @@ class HeadingObjective {
   HeadingObjective(const WorldView& view, std::size_t i, const StrategyParameters& parameters);
   double value(double delta) const;
   double derivative(double delta) const;
+  /// H'(δ) by the same sum as derivative() up to rounding, and H''(δ) into `*curvature`
+  /// (if not null): one exponential per node for both.
+  double slope(double delta, double* curvature) const;
   std::size_t node_count() const { return weight_.size(); }
 
   /// Local maximum reached by going uphill from δ0 (Remark 4.17, Fig. 4.24): steps of
   /// min(θ/4, 0.1) rad in the direction of sign H'(δ0) until H decreases, then golden-section
-  /// search, polished by bisection on the sign of H' (4.43) to 1e-13 rad. Returns δ0
-  /// itself if H is flat (no frontier weight).
+  /// search to 1e-3 rad and Newton's method on H' (4.43) with H'' to 1e-13 rad (bisection on
+  /// the sign of H' after a golden section to 1e-10 where H' has no sign change near the
+  /// golden estimate). Returns δ0 itself if H is flat (no frontier weight).
   double local_maximum(double delta0) const;
   /// Global maximum: scan at steps ≤ min(θ/8, 2π/64), then golden-section refinement.
   double global_maximum() const;
