@@ -11,6 +11,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kLeafSize = 4;
+/// Near's hidden search takes up to this many reflex vertices into its heap at once; with
+/// more it leaves the query to query() and its vertex hierarchy.
+constexpr std::size_t kDirectNodes = 32;
 
 /// Euclidean length without hypot's overflow guard (map coordinates are metres, far from
 /// overflow); this is the innermost operation of every density evaluation.
@@ -338,6 +341,7 @@ SegmentDistanceField::Near SegmentDistanceField::near(Vec2 center, double radius
   // coordinates ≤ 1e6 m) only adds candidates.
   constexpr double kMargin = 1e-6;
   const double bound = nearest.length + 2.0 * radius + kMargin;
+  n.outside_ = bound;
   std::vector<std::pair<double, int>> by_distance;  // (|c − σ|, σ)
   int stack[64];
   int top = 0;
@@ -387,7 +391,74 @@ double SegmentDistanceField::Near::distance(Vec2 q) const {
   }
   // Both ends in the wall-free disk: visible, the answer of from_nearest's fast path.
   if (segment >= 0 && delta < clear_ && length(point, center_) < clear_) return std::sqrt(best);
-  return field_->from_nearest(q, Straight{std::sqrt(best), point, segment}).distance;
+  if (segment < 0) return field_->from_nearest(q, Straight{std::sqrt(best), point, segment}).distance;
+  const GeodesicMap::Impl& m = field_->map_->impl();
+  if (m.vis.visible(q, point)) return std::sqrt(best);  // from_nearest's fast path
+  return hidden_distance(q, delta);
+}
+
+double SegmentDistanceField::Near::hidden_distance(Vec2 q, double delta) const {
+  // The candidates of query()'s search, cheapest first: straight connections to the
+  // candidates' nearest points (and, when one is hidden, its endpoints), the reflex vertices
+  // (D(v) + |q − v|), a cursor standing for the candidates not yet opened (lower_[k] − δ
+  // bounds them all: the list is sorted), and a sentinel for every segment not in the list
+  // (farther than outside_ − δ). The first accepted candidate is the answer, as in query();
+  // if the sentinel comes first the answer may lie beyond the list and query() decides.
+  enum Kind : int { kCursor, kNearestPoint, kEndpoint, kNode, kSentinel };
+  struct Item {
+    double length;
+    Vec2 point;
+    int kind;
+    int index;  // candidate position (cursor), segment (points) or reflex vertex (node)
+  };
+  const auto later = [](const Item& a, const Item& b) { return a.length > b.length; };
+  const SegmentDistanceField& f = *field_;
+  const GeodesicMap::Impl& m = f.map_->impl();
+  // Many reflex vertices (an obstacle field): query()'s vertex hierarchy opens fewer.
+  if (f.node_order_.size() > kDirectNodes) return f.distance(q);
+  thread_local std::vector<Item> heap;
+  heap.clear();
+  heap.push_back({lower_[0] - delta, {}, kCursor, 0});
+  heap.push_back({outside_ - delta, {}, kSentinel, -1});
+  for (const int v : f.node_order_) {
+    heap.push_back({f.node_distance_[v] + length(q, m.nodes[v]), m.nodes[v], kNode, v});
+  }
+  std::make_heap(heap.begin(), heap.end(), later);
+  const auto push = [&](const Item& it) {
+    heap.push_back(it);
+    std::push_heap(heap.begin(), heap.end(), later);
+  };
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const Item it = heap.back();
+    heap.pop_back();
+    switch (it.kind) {
+      case kCursor: {
+        const auto k = static_cast<std::size_t>(it.index);
+        const Segment2& sg = f.segments_[candidates_[k]];
+        const Vec2 y = nearest_on_segment(q, sg.a, sg.b);
+        push({length(q, y), y, kNearestPoint, candidates_[k]});
+        if (k + 1 < candidates_.size()) push({lower_[k + 1] - delta, {}, kCursor, it.index + 1});
+        break;
+      }
+      case kNearestPoint:
+      case kEndpoint:
+        if (m.vis.visible(q, it.point)) return it.length;
+        if (it.kind == kNearestPoint) {
+          for (const Vec2 end : {f.segments_[it.index].a, f.segments_[it.index].b}) {
+            if (end == it.point) continue;
+            push({length(q, end), end, kEndpoint, it.index});
+          }
+        }
+        break;
+      case kNode:
+        if (m.tangent(it.index, q) && m.vis.visible(q, it.point)) return it.length;
+        break;
+      default:  // kSentinel
+        return f.distance(q);
+    }
+  }
+  return f.distance(q);
 }
 
 }  // namespace dcv

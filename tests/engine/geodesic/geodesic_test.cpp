@@ -200,6 +200,52 @@ TEST(SegmentDistanceField, NearQueriesGiveTheFieldsDistances) {
   EXPECT_EQ(SegmentDistanceField(geo, {}).near(c, 1.0).candidate_count(), 0u);
 }
 
+// The same on the four-room map (few reflex vertices: Near's own search over its sorted
+// candidates answers the hidden cases) with a sensed-circle frontier that reaches through
+// the walls into the next rooms, with and without the wall-free disk: every distance equal
+// bit for bit to the field's, and the hidden cases (answers longer than the Euclidean
+// distance to the chords, some through a door corner) really occur.
+TEST(SegmentDistanceField, NearQueriesThroughWallsGiveTheFieldsDistancesOnFourRooms) {
+  const PolygonMap map = four_rooms();
+  const GeodesicMap geo(map);
+  const Brute brute(map, /*with_graph=*/false);
+  double clear = kInf;
+  std::vector<std::pair<Vec2, Vec2>> edges;
+  const auto add_edges = [&](const Ring& ring) {
+    for (std::size_t k = 0; k < ring.size(); ++k) edges.push_back({ring[k], ring[(k + 1) % ring.size()]});
+  };
+  add_edges(map.boundary);
+  for (const Ring& o : map.obstacles) add_edges(o);
+  const Vec2 c{6.2, 3.1};  // in the lower-left room, 1.3 m from the inner wall at x = 7.5
+  ASSERT_TRUE(brute.inside(c));
+  for (const auto& [a, b] : edges) clear = std::min(clear, distance(c, nearest_on_segment(c, a, b)));
+  std::vector<Segment2> chords;
+  for (int k = 0; k < 100; ++k) {  // r = 2 m, the sensing circle
+    const double a0 = 2 * std::numbers::pi * k / 100, a1 = 2 * std::numbers::pi * (k + 1) / 100;
+    chords.push_back({c + 2.0 * Vec2{std::cos(a0), std::sin(a0)}, c + 2.0 * Vec2{std::cos(a1), std::sin(a1)}});
+  }
+  const SegmentDistanceField field(geo, chords);
+  const auto pts = random_points(brute, 600, 29);
+  int hidden = 0, via_vertex = 0, compared = 0;
+  for (const double disk : {0.0, (1.0 - 1e-9) * clear}) {
+    const SegmentDistanceField::Near near = field.near(c, 1.0, disk);
+    for (const Vec2 p : pts) {
+      const Vec2 q = c + (1.0 / 8.0) * (p - c);  // pulled into the 1 m disk, mostly
+      if (!brute.inside(q) || brute.on_edge(q)) continue;
+      const SegmentDistance r = field.query(q);
+      ASSERT_EQ(near.distance(q), r.distance) << q.x << "," << q.y << " disk " << disk;
+      ++compared;
+      double euclid = kInf;
+      for (const Segment2& sg : chords) euclid = std::min(euclid, distance(q, nearest_on_segment(q, sg.a, sg.b)));
+      hidden += r.distance > euclid;
+      via_vertex += !(r.first_waypoint == r.nearest);
+    }
+  }
+  EXPECT_GT(compared, 400);
+  EXPECT_GT(hidden, 10);
+  EXPECT_GT(via_vertex, 0);
+}
+
 TEST(GeodesicSource, PathStartsFromOneSourceMatchBruteForceAndShortestPaths) {
   // The candidates of a fixed source are generated lazily in order of reach; the route
   // must be the one of GeodesicMap (same length bit for bit) and the brute force's.

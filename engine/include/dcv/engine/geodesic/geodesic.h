@@ -144,6 +144,12 @@ class SegmentDistanceField {
     std::vector<int> candidates_;  ///< nearest to center_ first
     std::vector<double> lower_;    ///< per candidate: its distance to center_ − a margin
     double clear_ = 0.0;           ///< the open disk B(center_, clear_) holds no wall
+    /// Every segment not among the candidates is farther than this from center_.
+    double outside_ = 0.0;
+    /// d_g(q, segments) when q does not see its Euclidean-nearest point: the search of
+    /// `query` over this list (nearest to the centre first) and the reflex vertices, which
+    /// hands over to `query` only if the answer could lie beyond the list.
+    double hidden_distance(Vec2 q, double delta) const;
   };
   /// `clear`: a radius such that the open disk B(center, clear) contains no point of ∂Q
   /// (e.g. ContractedVisibility::boundary_distance(center) shrunk by its rounding margin;
