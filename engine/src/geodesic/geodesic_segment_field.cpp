@@ -60,41 +60,40 @@ struct Later {
   }
 };
 
-/// Builds the hierarchy over `order[first, first + count)` by median splits along the
-/// longer side of the box of segment midpoints; returns the node index.
-int build_boxes(const std::vector<Segment2>& segs, std::vector<int>& order, int first, int count,
-                std::vector<SegmentDistanceField::BoxNode>& boxes) {
+/// Builds a hierarchy over the items `order[first, first + count)` by median splits along
+/// the longer side of the box of their keys; returns the node index. `bounds(i, lo, hi)`
+/// grows [lo, hi] by item i, `key(i)` is the point it is sorted by (a segment's a + b, a
+/// vertex itself). Serves the segments and the reflex vertices alike.
+template <class Bounds, class Key>
+int build_boxes(std::vector<int>& order, int first, int count,
+                std::vector<SegmentDistanceField::BoxNode>& boxes, const Bounds& bounds,
+                const Key& key) {
   SegmentDistanceField::BoxNode node;
   node.lo = {kInf, kInf};
   node.hi = {-kInf, -kInf};
-  Vec2 mid_lo{kInf, kInf}, mid_hi{-kInf, -kInf};
+  Vec2 key_lo{kInf, kInf}, key_hi{-kInf, -kInf};
   for (int k = first; k < first + count; ++k) {
-    const Segment2& s = segs[order[k]];
-    node.lo = {std::min({node.lo.x, s.a.x, s.b.x}), std::min({node.lo.y, s.a.y, s.b.y})};
-    node.hi = {std::max({node.hi.x, s.a.x, s.b.x}), std::max({node.hi.y, s.a.y, s.b.y})};
-    const Vec2 m = 0.5 * (s.a + s.b);
-    mid_lo = {std::min(mid_lo.x, m.x), std::min(mid_lo.y, m.y)};
-    mid_hi = {std::max(mid_hi.x, m.x), std::max(mid_hi.y, m.y)};
+    bounds(order[k], node.lo, node.hi);
+    const Vec2 m = key(order[k]);
+    key_lo = {std::min(key_lo.x, m.x), std::min(key_lo.y, m.y)};
+    key_hi = {std::max(key_hi.x, m.x), std::max(key_hi.y, m.y)};
   }
   node.first = first;
   node.count = count;
   const int index = static_cast<int>(boxes.size());
   boxes.push_back(node);
   if (count <= kLeafSize) return index;
-  const bool split_x = mid_hi.x - mid_lo.x >= mid_hi.y - mid_lo.y;
-  const auto key = [&](int s) {
-    const Vec2 m = segs[s].a + segs[s].b;
-    return split_x ? m.x : m.y;
-  };
+  const bool split_x = key_hi.x - key_lo.x >= key_hi.y - key_lo.y;
   const int half = count / 2;
   // Ties broken by index so that the hierarchy (and every query result) is deterministic.
   std::nth_element(order.begin() + first, order.begin() + first + half,
                    order.begin() + first + count, [&](int a, int b) {
-                     const double ka = key(a), kb = key(b);
+                     const double ka = split_x ? key(a).x : key(a).y;
+                     const double kb = split_x ? key(b).x : key(b).y;
                      return ka < kb || (ka == kb && a < b);
                    });
-  const int left = build_boxes(segs, order, first, half, boxes);
-  const int right = build_boxes(segs, order, first + half, count - half, boxes);
+  const int left = build_boxes(order, first, half, boxes, bounds, key);
+  const int right = build_boxes(order, first + half, count - half, boxes, bounds, key);
   boxes[index].left = left;
   boxes[index].right = right;
   return index;
@@ -117,10 +116,7 @@ SegmentDistance SegmentDistanceField::nearest_accepted(Vec2 x, bool with_nodes,
   if (!boxes_.empty()) heap.push_back({box_distance(boxes_[0], x), {}, -1, -1, 0, false});
   // The reflex vertices come in through their hierarchy, box by box, cheapest bound first.
   const auto node_bound = [&](int b) {
-    const NodeBox& nb = node_boxes_[b];
-    const double dx = std::max({nb.lo.x - x.x, 0.0, x.x - nb.hi.x});
-    const double dy = std::max({nb.lo.y - x.y, 0.0, x.y - nb.hi.y});
-    return nb.min_distance + std::sqrt(dx * dx + dy * dy);
+    return node_box_distance_[b] + box_distance(node_boxes_[b], x);
   };
   if (with_nodes && !node_boxes_.empty()) {
     heap.push_back({node_bound(0), {}, -1, -1, -1, false, 0});
@@ -136,7 +132,7 @@ SegmentDistance SegmentDistanceField::nearest_accepted(Vec2 x, bool with_nodes,
     heap.pop_back();
     if (e.length > cutoff) break;  // every remaining entry is at least as long
     if (e.node_box >= 0) {
-      const NodeBox& nb = node_boxes_[e.node_box];
+      const BoxNode& nb = node_boxes_[e.node_box];
       if (nb.left < 0) {
         for (int k = nb.first; k < nb.first + nb.count; ++k) {
           const int v = node_order_[k];
@@ -187,7 +183,14 @@ SegmentDistanceField::SegmentDistanceField(const GeodesicMap& map, std::vector<S
   for (std::size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<int>(k);
   if (!segments_.empty()) {
     boxes_.reserve(2 * segments_.size() / kLeafSize + 2);
-    build_boxes(segments_, order_, 0, static_cast<int>(segments_.size()), boxes_);
+    build_boxes(
+        order_, 0, static_cast<int>(segments_.size()), boxes_,
+        [&](int i, Vec2& lo, Vec2& hi) {
+          const Segment2& sg = segments_[i];
+          lo = {std::min({lo.x, sg.a.x, sg.b.x}), std::min({lo.y, sg.a.y, sg.b.y})};
+          hi = {std::max({hi.x, sg.a.x, sg.b.x}), std::max({hi.y, sg.a.y, sg.b.y})};
+        },
+        [&](int i) { return segments_[i].a + segments_[i].b; });
   }
   // D(v) = min_w d(v, w) + init(w) over the reflex vertices w, init(w) the shortest visible
   // straight connection from w to a segment that leaves w tangentially (a path that bends at
@@ -231,44 +234,22 @@ SegmentDistanceField::SegmentDistanceField(const GeodesicMap& map, std::vector<S
   }
   if (!node_order_.empty()) {
     node_boxes_.reserve(2 * node_order_.size() / kLeafSize + 2);
-    build_node_boxes(0, static_cast<int>(node_order_.size()));
+    build_boxes(
+        node_order_, 0, static_cast<int>(node_order_.size()), node_boxes_,
+        [&](int v, Vec2& lo, Vec2& hi) {
+          lo = {std::min(lo.x, m.nodes[v].x), std::min(lo.y, m.nodes[v].y)};
+          hi = {std::max(hi.x, m.nodes[v].x), std::max(hi.y, m.nodes[v].y)};
+        },
+        [&](int v) { return m.nodes[v]; });
+    node_box_distance_.reserve(node_boxes_.size());
+    for (const BoxNode& b : node_boxes_) {
+      double least = kInf;
+      for (int k = b.first; k < b.first + b.count; ++k) {
+        least = std::min(least, node_distance_[node_order_[k]]);
+      }
+      node_box_distance_.push_back(least);
+    }
   }
-}
-
-/// The reflex-vertex hierarchy over node_order_[first, first + count): median splits along
-/// the longer side of the box, as for the segments; returns the node index.
-int SegmentDistanceField::build_node_boxes(int first, int count) {
-  const GeodesicMap::Impl& m = map_->impl();
-  NodeBox node;
-  node.lo = {kInf, kInf};
-  node.hi = {-kInf, -kInf};
-  node.min_distance = kInf;
-  for (int k = first; k < first + count; ++k) {
-    const int v = node_order_[k];
-    const Vec2 p = m.nodes[v];
-    node.lo = {std::min(node.lo.x, p.x), std::min(node.lo.y, p.y)};
-    node.hi = {std::max(node.hi.x, p.x), std::max(node.hi.y, p.y)};
-    node.min_distance = std::min(node.min_distance, node_distance_[v]);
-  }
-  node.first = first;
-  node.count = count;
-  const int index = static_cast<int>(node_boxes_.size());
-  node_boxes_.push_back(node);
-  if (count <= kLeafSize) return index;
-  const bool split_x = node.hi.x - node.lo.x >= node.hi.y - node.lo.y;
-  const int half = count / 2;
-  // Ties broken by index: the hierarchy, and so every query, is deterministic.
-  std::nth_element(node_order_.begin() + first, node_order_.begin() + first + half,
-                   node_order_.begin() + first + count, [&](int a, int b) {
-                     const double ka = split_x ? m.nodes[a].x : m.nodes[a].y;
-                     const double kb = split_x ? m.nodes[b].x : m.nodes[b].y;
-                     return ka < kb || (ka == kb && a < b);
-                   });
-  const int left = build_node_boxes(first, half);
-  const int right = build_node_boxes(first + half, count - half);
-  node_boxes_[index].left = left;
-  node_boxes_[index].right = right;
-  return index;
 }
 
 /// The Euclidean-nearest point of the segments to x (depth-first branch and bound over

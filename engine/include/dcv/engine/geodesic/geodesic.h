@@ -182,18 +182,13 @@ class SegmentDistanceField {
   std::vector<Segment2> segments_;
   std::vector<BoxNode> boxes_;         ///< boxes_[0] is the root (empty if no segments)
   std::vector<int> order_;             ///< segment indices in leaf order
-  /// Node of a bounding-box hierarchy over the reflex vertices with finite D(v): a box and
-  /// the least D(v) inside, so that min D + |x − box| bounds every via-vertex candidate in
-  /// it from below and a query opens only the boxes that can hold its answer (leaf: `left`
-  /// < 0, vertices node_order_[first, first + count)).
-  struct NodeBox {
-    Vec2 lo, hi;
-    double min_distance = 0.0;
-    int first = 0, count = 0, left = -1, right = -1;
-  };
-  int build_node_boxes(int first, int count);
-  std::vector<NodeBox> node_boxes_;    ///< node_boxes_[0] is the root (empty if none)
-  std::vector<int> node_order_;        ///< reflex vertices with finite D(v), in leaf order
+  /// The same kind of hierarchy over the reflex vertices with finite D(v) (leaf vertices
+  /// node_order_[first, first + count)), with the least D(v) of each box: min D + |x − box|
+  /// bounds every via-vertex candidate in the box from below, so a query opens only the
+  /// boxes that can hold its answer.
+  std::vector<BoxNode> node_boxes_;        ///< node_boxes_[0] is the root (empty if none)
+  std::vector<double> node_box_distance_;  ///< per node box: the least D(v) inside
+  std::vector<int> node_order_;            ///< reflex vertices with finite D(v), in leaf order
   std::vector<double> node_distance_;  ///< D(v) per reflex vertex
   std::vector<Vec2> node_target_;      ///< nearest segment point reached from v
   std::vector<int> node_segment_;      ///< its segment index
