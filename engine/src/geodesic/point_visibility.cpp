@@ -3,6 +3,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -34,6 +35,8 @@ bool between(Vec2 a, Vec2 x, Vec2 b) {
 }  // namespace
 
 SegmentVisibility::SegmentVisibility(const PolygonMap& map) {
+  static std::atomic<std::uint64_t> next_id{0};
+  id_ = ++next_id;
   std::vector<const Ring*> rings{&map.boundary};
   for (const Ring& o : map.obstacles) rings.push_back(&o);
   for (const Ring* ring : rings) {
@@ -176,10 +179,12 @@ bool SegmentVisibility::visible(Vec2 p, Vec2 q) const {
   // The edge that blocked this thread's last hidden query of this map is tried first: the
   // hidden candidates of one distance query (and of the next, nearby, query) are mostly
   // behind the same wall. blocks(e) is the walk's own exact test, and an edge it accepts
-  // meets [p, q], so the answer is the walk's.
-  thread_local const SegmentVisibility* last_map = nullptr;
+  // meets [p, q], so the answer is the walk's. The hint is keyed by the map's id, not its
+  // address: a map destroyed and another built at its address must not read the first
+  // one's edge index.
+  thread_local std::uint64_t last_map = 0;
   thread_local int last_blocker = -1;
-  if (last_map == this && last_blocker >= 0 && blocks(last_blocker)) return false;
+  if (last_map == id_ && blocks(last_blocker)) return false;
   bool blocked = false;
   int blocker = -1;
   for_cells_along(p, q, 0, [&](int cell) {
@@ -189,7 +194,7 @@ bool SegmentVisibility::visible(Vec2 p, Vec2 q) const {
     }
     return blocked;
   });
-  if (blocked) last_map = this, last_blocker = blocker;
+  if (blocked) last_map = id_, last_blocker = blocker;
   return !blocked;
 }
 

@@ -13,6 +13,7 @@
 ///    its own free cone; a segment passing through the vertex must stay inside one cone
 ///    (it may not squeeze through the pinch from one side to the other).
 
+#include <cstdint>
 #include <vector>
 
 #include "dcv/maps/polygon_map.h"
@@ -51,6 +52,8 @@ class SegmentVisibility {
   template <class Visit>
   void for_cells_along(Vec2 a, Vec2 b, int margin, Visit&& visit) const;
 
+  /// Unique per constructed map (from 1): keys the per-thread blocking-edge hint of visible().
+  std::uint64_t id_ = 0;
   std::vector<VertexOccurrence> vertices_;
   std::vector<std::vector<int>> groups_;  ///< group id → occurrences
   // Uniform grid: cell (ix, iy) holds the edges (by occurrence index) that may meet it.
