@@ -42,11 +42,9 @@ ExplorationLoop::ExplorationLoop(const RunConfig& config, const MapIndices& indi
 }
 
 Command ExplorationLoop::command(const WorldView& view, std::size_t i) const {
-  std::vector<double> headings(view.robot_count());
-  for (std::size_t k = 0; k < headings.size(); ++k) headings[k] = view.heading(k);
-  if (memo_.positions != view.positions() || memo_.headings != headings) {
+  if (memo_.positions != view.positions() || memo_.headings != view.headings()) {
     memo_.positions = view.positions();
-    memo_.headings = std::move(headings);
+    memo_.headings = view.headings();
     memo_.commands.assign(view.robot_count(), std::nullopt);
   }
   std::optional<Command>& c = memo_.commands.at(i);
@@ -108,7 +106,6 @@ void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
 
 void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
   snapshot_.emplace(WorldSnapshot::from_explored_set(indices_, explored_, positions));
-  memo_.clear();
   const std::size_t n = positions.size();
   if (headings_.empty()) headings_.assign(n, 0.0);
   // Fallback/resume switches: shares are frozen between mapping updates, so a share can
@@ -175,7 +172,7 @@ void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
     check_perturbations_ = 0;
     stall_kicks_ = 0;
   }
-  memo_.clear();  // the escape may have ended above
+  memo_.clear();  // a new snapshot, and the escape may have ended above
 }
 
 std::vector<std::size_t> ExplorationLoop::stall_kick(double t) {

@@ -43,6 +43,8 @@ RungeKuttaIntegrator::RungeKuttaIntegrator(const OdeSystem& system, double t0,
   }
   t_ = t0;
   x_.assign(x0.begin(), x0.end());
+  armed_.assign(events_.size(), true);
+  fired_falling_.assign(events_.size(), false);
   h_ = options.initial_step > 0.0 ? options.initial_step
        : options.max_step > 0.0   ? options.max_step
                                   : 1e-3 * std::max(1.0, std::abs(t0));
@@ -158,26 +160,21 @@ StepResult RungeKuttaIntegrator::step(double t_stop) {
     if (!events_.empty()) {
       std::vector<double> g1;
       event_values(t_, x_, g1);
-      double root = std::numeric_limits<double>::infinity();
-      armed_.resize(events_.size(), true);
-      const auto fires = [&](std::size_t k) {
-        return armed_[k] && crosses(events_[k].direction, g0[k], g1[k]);
-      };
+      // Each armed crossing's root on the linear interpolant of g; the earliest fires, with
+      // every crossing at that same time.
+      std::vector<double> roots(events_.size(), std::numeric_limits<double>::infinity());
       for (std::size_t k = 0; k < events_.size(); ++k) {
-        if (!fires(k)) continue;
+        if (!armed_[k] || !crosses(events_[k].direction, g0[k], g1[k])) continue;
         const double s = g0[k] / (g0[k] - g1[k]);  // in (0, 1]
-        root = std::min(root, t0 + std::clamp(s, 0.0, 1.0) * (t_ - t0));
+        roots[k] = t0 + std::clamp(s, 0.0, 1.0) * (t_ - t0);
       }
+      const double root = *std::min_element(roots.begin(), roots.end());
       if (root < std::numeric_limits<double>::infinity()) {
-        fired_falling_.resize(events_.size(), false);
         for (std::size_t k = 0; k < events_.size(); ++k) {
-          if (!fires(k)) continue;
-          const double s = g0[k] / (g0[k] - g1[k]);
-          if (t0 + std::clamp(s, 0.0, 1.0) * (t_ - t0) == root) {
-            result.fired_events.push_back(static_cast<int>(k));
-            armed_[k] = false;
-            fired_falling_[k] = g0[k] > 0.0;
-          }
+          if (roots[k] != root) continue;
+          result.fired_events.push_back(static_cast<int>(k));
+          armed_[k] = false;
+          fired_falling_[k] = g0[k] > 0.0;
         }
         if (root < t_) {
           x_ = interpolate(root);

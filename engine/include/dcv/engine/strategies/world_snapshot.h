@@ -127,6 +127,7 @@ class WorldView {
   const std::vector<Vec2>& positions() const { return positions_; }
   Vec2 position(std::size_t i) const { return positions_.at(i); }
   double heading(std::size_t i) const { return headings_.at(i); }
+  const std::vector<double>& headings() const { return headings_; }
   const GeodesicVoronoi& voronoi() const { return voronoi_; }
 
  private:
