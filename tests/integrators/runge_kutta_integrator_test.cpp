@@ -6,41 +6,15 @@
 #include <stdexcept>
 
 #include "dcv/integrators/runge_kutta_integrator.h"
+#include "support/test_ode_systems.h"
 
 namespace dcv {
 namespace {
 
-/// ẋ = −x: x(t) = x0 e^{−t}.
-class Decay final : public OdeSystem {
- public:
-  int dimension() const override { return 1; }
-  void rhs(double, std::span<const double> x, std::span<double> dx) const override {
-    dx[0] = -x[0];
-  }
-};
-
-/// x'' = −x from (1, 0): x = cos t. Event: x crosses 0 falling.
-class Oscillator final : public OdeSystem {
- public:
-  int dimension() const override { return 2; }
-  void rhs(double, std::span<const double> x, std::span<double> dx) const override {
-    dx[0] = x[1];
-    dx[1] = -x[0];
-  }
-  std::vector<EventSpec> events() const override { return {{"x_down", Crossing::kFalling}}; }
-  void event_values(double, std::span<const double> x, std::span<double> g) const override {
-    g[0] = x[0];
-  }
-};
-
-class Throwing final : public OdeSystem {
- public:
-  int dimension() const override { return 1; }
-  void rhs(double t, std::span<const double>, std::span<double> dx) const override {
-    if (t > 0.5) throw std::runtime_error("model broke at t > 0.5");
-    dx[0] = 1.0;
-  }
-};
+using test::Decay;
+using test::Oscillator;
+using test::run_to;
+using test::Throwing;
 
 /// Admissible only for x ≤ 1 (ẋ = 1): a step that would cross x = 1 is retried shorter.
 class Wall final : public OdeSystem {
@@ -51,19 +25,6 @@ class Wall final : public OdeSystem {
     dx[0] = 1.0;
   }
 };
-
-double run_to(RungeKuttaIntegrator& integ, double t_end) {
-  for (int guard = 0; guard < 1000000; ++guard) {
-    const StepResult r = integ.step(t_end);
-    if (r.status == StepStatus::kReachedStop) return integ.state()[0];
-    if (r.status == StepStatus::kFailure) {
-      ADD_FAILURE() << r.message;
-      return NAN;
-    }
-  }
-  ADD_FAILURE() << "did not reach t_end";
-  return NAN;
-}
 
 TEST(RungeKuttaIntegrator, DecayMatchesClosedFormWithinTolerance) {
   Decay sys;
