@@ -5,9 +5,13 @@ add_library(dcv_cli STATIC
   cmd_bounds.cpp
   cmd_import_grid.cpp
   cmd_info.cpp
+  cmd_lyapunov.cpp
   cmd_run.cpp
   cmd_validate.cpp
+  line_plot_svg.cpp
+  lyapunov_json.cpp
   run_config_json.cpp
+  run_flags.cpp
   svg_picture.cpp
   trace_json.cpp
 )

@@ -100,6 +100,12 @@ class JsonReader {
       }
     }
   }
+  void boolean(const FieldSpec& f, bool& out) {
+    if (const auto* v = find(f)) {
+      if (!v->is_boolean()) throw InputError(where_, f.key, "must be true or false");
+      out = v->get<bool>();
+    }
+  }
   void seed(const FieldSpec& f, std::uint64_t& out) {
     if (const auto* v = find(f)) {
       if (!v->is_number_unsigned()) throw InputError(where_, f.key, "must be a non-negative integer");
@@ -160,6 +166,7 @@ class JsonWriter {
     for (const Vec2& p : v) a.push_back({p.x, p.y});
   }
   void seed(const FieldSpec& f, std::uint64_t v) { slot(f) = v; }
+  void boolean(const FieldSpec& f, bool v) { slot(f) = v; }
   nlohmann::ordered_json result() && { return std::move(j_); }
 
  private:

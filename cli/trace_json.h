@@ -20,4 +20,26 @@ std::string map_content_hash(const PolygonMap& map);
 nlohmann::ordered_json trace_to_json(const RunConfig& config, const PolygonMap& map,
                                      const Trace& trace);
 
+/// The trace's "mapping_log" array (written when config.record_mapping_log is set).
+nlohmann::ordered_json mapping_log_json(const std::vector<MappingLogEntry>& log);
+
+/// A trace file read back for analysis: the run's config, the map's name and hash, and what
+/// the analyses need of the trace (samples, events, milestones, status, final time and the
+/// mapping log; the solver counters are not read).
+struct TraceFile {
+  RunConfig config;
+  std::string map_name;
+  std::string map_hash;
+  Trace trace;
+};
+
+/// Reads a trace written by trace_to_json. \throws InputError naming the file and the key
+/// for anything that is not such a trace.
+TraceFile read_trace_file(const std::string& path);
+
+/// The map a trace was computed on: `override_path` if not empty, else the trace's
+/// config.map; its content hash must equal the trace's. \throws InputError otherwise.
+PolygonMap load_trace_map(const TraceFile& trace, const std::string& trace_path,
+                          const std::string& override_path = "");
+
 }  // namespace dcv::cli

@@ -85,6 +85,14 @@ dcv_add_test_suite(dcv_analysis_tests LABEL unit TIMEOUT 60
     analysis/range_bounds_test.cpp
   LIBS dcv::analysis)
 
+# The analysis module on closed-loop runs (replays, Lyapunov checks, fields, verification,
+# continuous versus discrete time): seconds each.
+dcv_add_test_suite(dcv_analysis_scenario_tests LABEL scenario TIMEOUT 300 PREFIX analysis.
+  SOURCES
+    analysis/replay_test.cpp
+    analysis/lyapunov_test.cpp
+  LIBS dcv::analysis)
+
 dcv_add_test_suite(dcv_cli_tests LABEL scenario TIMEOUT 300
   SOURCES
     cli/cli_harness.cpp
@@ -92,6 +100,7 @@ dcv_add_test_suite(dcv_cli_tests LABEL scenario TIMEOUT 300
     cli/run_config_test.cpp
     cli/run_command_test.cpp
     cli/hostile_input_test.cpp
+    cli/lyapunov_command_test.cpp
   LIBS dcv_cli)
 add_dependencies(dcv_cli_tests discoverage)
 

@@ -69,6 +69,15 @@ bool ExplorationLoop::begin_escape(double t) {
     }
   }
   escape_.robots = std::move(robots);
+  if (config_.record_mapping_log && !trace_.mapping_log.empty()) {
+    // In discrete time the escape's law takes over within the current snapshot's interval
+    // (continuous runs rebuild at once, which starts a new entry).
+    std::vector<std::size_t>& escaping = trace_.mapping_log.back().escaping;
+    escaping.clear();
+    for (std::size_t i = 0; i < escape_.robots.size(); ++i) {
+      if (escape_.robots[i]) escaping.push_back(i);
+    }
+  }
   memo_.clear();
   escape_area_ = explored_.explored_area();
   ++trace_.solver.stall_escapes;
@@ -94,6 +103,7 @@ void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
                                                                    config_.sagitta);
     last_sensed_[i] = p;
     ++trace_.solver.mapping_updates;
+    if (config_.record_mapping_log) pending_sensed_.push_back({i, p});
     if (!observer_) {
       batch.push_back(std::move(sensed));
       continue;
@@ -171,6 +181,20 @@ void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
     check_positions_ = positions;
     check_perturbations_ = 0;
     stall_kicks_ = 0;
+  }
+  if (config_.record_mapping_log) {
+    MappingLogEntry entry;
+    entry.t = t;
+    entry.positions = positions;
+    entry.headings = headings_;
+    entry.sensed = std::move(pending_sensed_);
+    entry.jumps = std::move(pending_jumps_);
+    for (std::size_t i = 0; i < escape_.robots.size(); ++i) {
+      if (escape_.robots[i]) entry.escaping.push_back(i);
+    }
+    trace_.mapping_log.push_back(std::move(entry));
+    pending_sensed_.clear();
+    pending_jumps_.clear();
   }
   memo_.clear();  // a new snapshot, and the escape may have ended above
 }
@@ -253,6 +277,7 @@ Vec2 ExplorationLoop::perturb(double t, std::size_t i, Vec2 p, const char* kind)
                            "perturbed by " + std::to_string(distance(p, q)) + " m"});
   ++trace_.solver.separatrix_perturbations;
   ++check_perturbations_;
+  if (config_.record_mapping_log) pending_jumps_.push_back({i, p, q});
   return q;
 }
 

@@ -127,6 +127,9 @@ class ExplorationLoop {
   int check_perturbations_ = 0;
   int stall_kicks_ = 0;  ///< stall_kick() calls since the last progress
   mutable CommandMemo memo_;
+  /// What the next mapping-log entry records (config.record_mapping_log).
+  std::vector<MappingLogSensing> pending_sensed_;
+  std::vector<MappingLogJump> pending_jumps_;
 };
 
 }  // namespace dcv::detail

@@ -108,6 +108,7 @@ class FieldLimitsCheck {
   template <class E>
   void choice(const FieldSpec&, E, NameTable<E>) const {}
   void seed(const FieldSpec&, std::uint64_t) const {}
+  void boolean(const FieldSpec&, bool) const {}
 
  private:
   const std::string& where_;

@@ -19,6 +19,8 @@ Command centroid_command(const StarDomain& domain, const Density& density,
   const WeightedMoments m = weighted_moments(domain, density, tolerance);
   c.objective.mass = m.mass;
   c.objective.H = m.polar_moment;
+  c.objective.mass_error = m.error_estimate;
+  c.objective.H_error = m.error_estimate * m.radius_scale * m.radius_scale;
   if (!(m.mass != 0.0) || !std::isfinite(m.mass)) return c;
   // ∂H/∂p = 2A_φ(p − m_φ) = 2(A_φ p − ∫ q φ): well defined for any sign of A_φ.
   c.objective.gradient = 2.0 * (m.mass * p - m.first_moment);

@@ -80,6 +80,8 @@ Command CoverageStrategy::do_command(const WorldView& view, std::size_t i) const
   const WeightedMoments m = weighted_moments(domain, density, parameters_.quadrature);
   c.objective.mass = m.mass;
   c.objective.H = -m.mass;
+  c.objective.mass_error = m.error_estimate;
+  c.objective.H_error = m.error_estimate;
   const Vec2 descent = arc_normal_integral(domain, r, density, parameters_.quadrature);
   c.objective.gradient = -1.0 * descent;
   c.objective.gradient_norm = norm(descent);

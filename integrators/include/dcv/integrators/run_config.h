@@ -92,6 +92,9 @@ struct RunConfig {
   double t_max = 2000.0;                ///< s (or iterations)
   double target_fraction = 1.0 - 1e-6;  ///< explored when |S|/|Q| ≥ this
   double sample_spacing = 1.0;          ///< s between trace samples
+  /// Record every mapping update (time, positions, headings, sensing points) in the trace's
+  /// mapping_log, from which the analysis rebuilds each snapshot (docs/analysis.md).
+  bool record_mapping_log = false;
   SolverConfig solver;
   /// Tolerance of the adaptive cubature of A_φ, m_φ, H over the integration domain (3.14),
   /// (4.22): the main cost lever of one right-hand-side evaluation (docs/integration.md).

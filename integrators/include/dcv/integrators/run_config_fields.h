@@ -12,7 +12,7 @@
 ///   text(spec, std::string&)           choice(spec, E&, NameTable<E>)
 ///   number(spec, double&)              integer(spec, int&)
 ///   robot_count(spec, std::optional<int>&)   points(spec, std::vector<Vec2>&)
-///   seed(spec, std::uint64_t&)
+///   seed(spec, std::uint64_t&)       boolean(spec, bool&)
 
 #include <cstdint>
 #include <optional>
@@ -125,6 +125,9 @@ void visit_fields(Config& c, Visitor& v) {
   v.number({"sample_spacing", "Time between trace samples [s or iterations]", kTime,
             kPositive},
            c.sample_spacing);
+  v.boolean({"record_mapping_log",
+             "Record every mapping update in the trace (mapping_log, docs/analysis.md)"},
+            c.record_mapping_log);
   v.choice({"solver.integrator", "Continuous-time integrator"}, c.solver.integrator,
            integrator_names());
   v.number({"solver.relative_tolerance", "Integrator relative tolerance", kTolerance, kPositive},

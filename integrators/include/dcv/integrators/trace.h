@@ -53,6 +53,36 @@ struct TraceEvent {
   std::string detail;
 };
 
+/// A sensing point of the mapping log: robot `robot` sensed V*_r(position) (Def. 2.11).
+struct MappingLogSensing {
+  std::size_t robot = 0;
+  Vec2 position{};
+};
+
+/// A discontinuous move made just before a rebuild (the seeded separatrix or stall
+/// perturbation): the flow had brought the robot to `from`, the perturbation put it at `to`.
+/// In discrete time a perturbed robot makes no step: `from` is its position at the
+/// interval's start.
+struct MappingLogJump {
+  std::size_t robot = 0;
+  Vec2 from{};
+  Vec2 to{};
+};
+
+/// One entry of the mapping log (config record_mapping_log; docs/analysis.md): a rebuild of
+/// the snapshot S_j at time t_j, which the flow then uses until the next entry. Replaying the
+/// entries in order (add every `sensed` polygon, then build the snapshot at `positions`)
+/// rebuilds each S_j exactly.
+struct MappingLogEntry {
+  double t = 0.0;
+  std::vector<Vec2> positions;            ///< p(t_j): where the shares were split
+  std::vector<double> headings;           ///< the loop's headings during [t_j, t_{j+1})
+  std::vector<MappingLogSensing> sensed;  ///< added since the previous entry, in order
+  std::vector<MappingLogJump> jumps;      ///< perturbations since the previous entry
+  /// Robots following MinDist in a stall escape during the interval (ascending).
+  std::vector<std::size_t> escaping;
+};
+
 /// The explored fractions whose first-passage times are recorded.
 inline constexpr std::array<double, 4> kMilestoneFractions{0.9, 0.95, 0.98, 1.0};
 
@@ -75,6 +105,8 @@ struct Trace {
   /// configured target fraction), or empty.
   std::array<std::optional<double>, kMilestoneFractions.size()> milestones{};
   SolverSummary solver;
+  /// One entry per rebuild of the snapshot, when config.record_mapping_log is set.
+  std::vector<MappingLogEntry> mapping_log;
   RunStatus status = RunStatus::kTMax;
   std::string status_message;
   double final_time = 0.0;

@@ -43,6 +43,12 @@ struct ObjectiveReport {
   double gradient_norm = 0.0;
   /// A_φ(D) of the integration domain (0 for MinDist and orientation).
   double mass = 0.0;
+  /// Bound of the error of `H` from the cubature's own estimate (WeightedMoments: the
+  /// polar moment's error ≤ error_estimate·R²; −A_φ's ≤ error_estimate); 0 where H is not
+  /// an integral of ours (MinDist: d_g is exact up to rounding) or not estimated (orientation).
+  double H_error = 0.0;
+  /// Bound of the error of `mass` (WeightedMoments::error_estimate).
+  double mass_error = 0.0;
 };
 
 /// The per-robot result of a strategy, for robot i at position p: what the control law
