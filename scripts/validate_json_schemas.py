@@ -4,7 +4,8 @@
 Maps: every map of maps/library/ as `discoverage validate --normalised` rewrites it, and maps
 written by `import-grid` from the ASCII and ROS grids of tests/data/. Traces: `discoverage run`
 for every exploration strategy in both time modes, coverage, and the unicycle, on the
-four-room map (short horizons). Exit 0 if every file conforms, 1 naming each file and the
+four-room map (short horizons), and one with its mapping log and analysis (`--analyse`).
+Reports of the analysis subcommands (`lyapunov`). Exit 0 if every file conforms, 1 naming each file and the
 first violation otherwise, 77 (ctest: skipped) if the jsonschema module is missing.
 
     scripts/validate_json_schemas.py --cli build/cli/discoverage [--keep DIR]
@@ -39,6 +40,7 @@ def main():
     args = parser.parse_args()
     map_schema = load_schema("map-format.schema.json")
     trace_schema = load_schema("trace-format.schema.json")
+    lyapunov_schema = load_schema("lyapunov.schema.json")
 
     failures = []
     checked = 0
@@ -98,6 +100,16 @@ def main():
             target = out / f"trace_{name}.json"
             if run(["run"] + common + flags + ["--out", str(target)]):
                 check(target, trace_schema)
+
+        # The analysis module (docs/analysis.md): a trace with its mapping log and analysis,
+        # and the reports of the analysis subcommands.
+        analysed = out / "trace_analysed.json"
+        if run(["run"] + common + ["--time", "discrete", "--t-max", "10", "--analyse",
+                                   "--out", str(analysed)]):
+            check(analysed, trace_schema)
+            report = out / "lyapunov.json"
+            if run(["lyapunov", str(analysed), "--out", str(report)]):
+                check(report, lyapunov_schema)
 
     for f in failures:
         print("validate_json_schemas: " + f)
