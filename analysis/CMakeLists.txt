@@ -1,4 +1,5 @@
 add_library(dcv_analysis
+  src/batch_plan.cpp
   src/range_bounds.cpp
   src/replay.cpp
   src/team_objective.cpp

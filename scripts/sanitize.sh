@@ -27,6 +27,8 @@ subset_exclude+='|Library/FormerSolverFailures\.Explore/four_rooms_'
 subset_exclude+='|Runs/ClosedLoopStress\.(GeneratedObstacleFields/.*|[A-Za-z]+/continuous.*|LibraryMaps/discrete_eps))'
 # The schema check runs ten `discoverage run`s; its subject is the files, not the sanitizers.
 subset_exclude+='|^cli\.JsonSchemas\.'
+# OpenMPI's own allocations are not freed at MPI_Finalize: LeakSanitizer would report them.
+subset_exclude+='|^cli\.CliBatch\.MpiRanksTakeRunsDynamically'
 
 mode=${CI:+subset}
 mode=${mode:-all}

@@ -7,7 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libcgal-dev libboost-dev libgmp-dev libmpfr-dev
-          libpolyclipping-dev pkg-config libsundials-dev nlohmann-json3-dev libgtest-dev libcli11-dev libbenchmark-dev)
+          libpolyclipping-dev pkg-config libsundials-dev nlohmann-json3-dev libgtest-dev libcli11-dev libbenchmark-dev
+          libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -83,6 +83,7 @@ dcv_add_test_suite(dcv_integrators_slow_tests LABEL slow TIMEOUT 600 PREFIX inte
 dcv_add_test_suite(dcv_analysis_tests LABEL unit TIMEOUT 60
   SOURCES
     analysis/range_bounds_test.cpp
+    analysis/batch_plan_test.cpp
   LIBS dcv::analysis)
 
 # The analysis module on closed-loop runs (replays, Lyapunov checks, fields, verification,
@@ -101,6 +102,7 @@ dcv_add_test_suite(dcv_cli_tests LABEL scenario TIMEOUT 300
     cli/run_command_test.cpp
     cli/hostile_input_test.cpp
     cli/lyapunov_command_test.cpp
+    cli/batch_command_test.cpp
   LIBS dcv_cli)
 add_dependencies(dcv_cli_tests discoverage)
 
