@@ -33,7 +33,8 @@ void print_text(const LyapunovReport& r) {
   std::cout << "objective: " << r.objective << "\n";
   std::cout << "predicted rate: " << r.rate << "\n";
   std::cout << "intervals " << r.intervals << ", flow violations " << r.flow_violations
-            << " (" << r.flow_violations_outer << " in the outer terms alone)"
+            << " (" << r.flow_violations_outer << " in the outer terms alone, "
+            << r.flow_violations_fallback << " led by a robot in fallback)"
             << ", largest flow increase " << r.largest_flow_increase << ", tolerance (largest) "
             << r.tolerance << ", median " << r.tolerance_median << "\n";
   std::cout << "sign disagreement share " << fixed(r.sign_disagreement_share, 4) << "\n";

@@ -25,6 +25,7 @@ nlohmann::ordered_json lyapunov_json(const LyapunovReport& r) {
   j["intervals"] = r.intervals;
   j["flow_violations"] = r.flow_violations;
   j["flow_violations_outer"] = r.flow_violations_outer;
+  j["flow_violations_fallback"] = r.flow_violations_fallback;
   j["largest_flow_increase"] = r.largest_flow_increase;
   j["tolerance"] = r.tolerance;
   j["tolerance_median"] = r.tolerance_median;
@@ -40,7 +41,9 @@ nlohmann::ordered_json lyapunov_json(const LyapunovReport& r) {
                           {"t1", v.t1},
                           {"robot_or_null", robot_or_null(v.robot)},
                           {"delta_H", v.delta_H},
-                          {"tolerance", v.tolerance}});
+                          {"tolerance", v.tolerance},
+                          {"largest_robot", robot_or_null(v.largest_robot)},
+                          {"largest_robot_in_fallback", v.largest_robot_in_fallback}});
   }
   // One column per quantity (compact for runs of thousands of intervals).
   nlohmann::ordered_json series;

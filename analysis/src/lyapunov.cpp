@@ -98,6 +98,9 @@ LyapunovReport analyse_lyapunov(const RunConfig& config, const MapIndices& indic
                          kRoundingRelative * (std::abs(start.H[i]) + std::abs(end.H[i]));
       if (rise > own) ++robots_over, robot_over = i;
     }
+    if (iv.largest_robot) {
+      iv.largest_robot_in_fallback = start.commands[*iv.largest_robot].mode == RobotMode::kFallback;
+    }
     const bool flows = iv.t1 > iv.t0;
     if (flows) {
       ++report.intervals;
@@ -109,6 +112,9 @@ LyapunovReport analyse_lyapunov(const RunConfig& config, const MapIndices& indic
         if (iv.flow_change - iv.flow_change_outer <= iv.tolerance) ++report.flow_violations_outer;
         LyapunovViolation v{j, iv.t0, iv.t1, std::nullopt, iv.flow_change, iv.tolerance};
         if (robots_over == 1) v.robot = robot_over;
+        v.largest_robot = iv.largest_robot;
+        v.largest_robot_in_fallback = iv.largest_robot_in_fallback;
+        if (iv.largest_robot_in_fallback) ++report.flow_violations_fallback;
         report.violations.push_back(v);
       }
       report.largest_flow_increase = std::max(report.largest_flow_increase, iv.flow_change);

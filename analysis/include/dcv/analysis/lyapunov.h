@@ -38,8 +38,10 @@ struct LyapunovInterval {
   /// H(p(t_{j+1}); S_{j+1}) − H1_next: the change made by perturbations at t_{j+1} (0 if none).
   double perturbation_change = 0.0;
   double tolerance = 0.0;
-  /// The robot with the largest rise of its own H_i over the interval (null if none rose).
+  /// The robot with the largest rise of its own H_i over the interval (null if none rose),
+  /// and whether it was in fallback mode (s̃_i = ∅, §4.2.5) at the interval's start.
   std::optional<std::size_t> largest_robot;
+  bool largest_robot_in_fallback = false;
   bool violation = false;
 };
 
@@ -51,6 +53,8 @@ struct LyapunovViolation {
   std::optional<std::size_t> robot;
   double delta_H = 0.0;
   double tolerance = 0.0;
+  std::optional<std::size_t> largest_robot;  ///< as LyapunovInterval::largest_robot
+  bool largest_robot_in_fallback = false;
 };
 
 struct JumpStatistics {
@@ -69,6 +73,9 @@ struct LyapunovReport {
   /// Violations whose rise lies in the outer terms alone (the J_φ terms did not rise beyond
   /// the tolerance).
   std::size_t flow_violations_outer = 0;
+  /// Violations whose largest rise is a robot in fallback mode: its objective J_1 over the
+  /// visible part of its cell grows as more of the cell comes into view (Assumption 4.2).
+  std::size_t flow_violations_fallback = 0;
   double largest_flow_increase = 0.0;  ///< max(0, max ΔH_flow)
   double tolerance = 0.0;              ///< the largest tolerance of any interval
   double tolerance_median = 0.0;
