@@ -7,11 +7,14 @@ add_library(dcv_cli STATIC
   cli_common.cpp
   cmd_batch.cpp
   cmd_bounds.cpp
+  cmd_compare.cpp
   cmd_import_grid.cpp
   cmd_info.cpp
   cmd_lyapunov.cpp
   cmd_run.cpp
+  cmd_stats.cpp
   cmd_validate.cpp
+  cmd_verify.cpp
   line_plot_svg.cpp
   lyapunov_json.cpp
   run_config_json.cpp

@@ -5,7 +5,8 @@ Maps: every map of maps/library/ as `discoverage validate --normalised` rewrites
 written by `import-grid` from the ASCII and ROS grids of tests/data/. Traces: `discoverage run`
 for every exploration strategy in both time modes, coverage, and the unicycle, on the
 four-room map (short horizons), and one with its mapping log and analysis (`--analyse`).
-Reports of the analysis subcommands (`lyapunov`). Exit 0 if every file conforms, 1 naming each file and the
+Reports of the analysis subcommands (`lyapunov`, `verify`, `compare`) and the statistics of a
+small batch (`stats`). Exit 0 if every file conforms, 1 naming each file and the
 first violation otherwise, 77 (ctest: skipped) if the jsonschema module is missing.
 
     scripts/validate_json_schemas.py --cli build/cli/discoverage [--keep DIR]
@@ -41,6 +42,8 @@ def main():
     map_schema = load_schema("map-format.schema.json")
     trace_schema = load_schema("trace-format.schema.json")
     lyapunov_schema = load_schema("lyapunov.schema.json")
+    analysis_schemas = {name: load_schema(f"{name}.schema.json")
+                        for name in ["verify", "compare", "stats"]}
 
     failures = []
     checked = 0
@@ -110,6 +113,37 @@ def main():
             report = out / "lyapunov.json"
             if run(["lyapunov", str(analysed), "--out", str(report)]):
                 check(report, lyapunov_schema)
+
+        def run_stdout(cmd, target):
+            done = subprocess.run([args.cli] + cmd, capture_output=True, text=True)
+            if done.returncode != 0:
+                failures.append(f"discoverage {' '.join(cmd)}: exit {done.returncode}: "
+                                f"{done.stderr.strip()}")
+                return False
+            pathlib.Path(target).write_text(done.stdout)
+            return True
+
+        passage = str(ROOT / "maps" / "library" / "passage_1.2.json")
+        target = out / "verify.json"
+        if run_stdout(["verify", passage, "--robots", "2", "--integration-range", "0.25",
+                       "--sensing-range", "2", "--sagitta", "0.05", "--time", "discrete",
+                       "--t-max", "40", "--simulate", "2", "--json"], target):
+            check(target, analysis_schemas["verify"])
+        target = out / "compare.json"
+        if run_stdout(["compare"] + common + ["--t-max", "6", "--sagitta", "0.05",
+                                              "--steps", "0.1,0.2", "--json"], target):
+            check(target, analysis_schemas["compare"])
+        batch = out / "batch.json"
+        batch.write_text(json.dumps({"base": {"map": rooms, "time": "discrete", "robots": 2,
+                                              "sagitta": 0.05, "t_max": 8},
+                                     "vary": {"strategy": ["mindist", "centroidal"]},
+                                     "runs": 2, "seed": 1}))
+        results = out / "results.jsonl"
+        results.unlink(missing_ok=True)
+        target = out / "stats.json"
+        if run(["batch", str(batch), "--out", str(results), "--jobs", "1"]) and \
+                run_stdout(["stats", str(results), "--json"], target):
+            check(target, analysis_schemas["stats"])
 
     for f in failures:
         print("validate_json_schemas: " + f)

@@ -84,6 +84,7 @@ dcv_add_test_suite(dcv_analysis_tests LABEL unit TIMEOUT 60
   SOURCES
     analysis/range_bounds_test.cpp
     analysis/batch_plan_test.cpp
+    analysis/batch_statistics_test.cpp
   LIBS dcv::analysis)
 
 # The analysis module on closed-loop runs (replays, Lyapunov checks, fields, verification,
@@ -92,6 +93,8 @@ dcv_add_test_suite(dcv_analysis_scenario_tests LABEL scenario TIMEOUT 300 PREFIX
   SOURCES
     analysis/replay_test.cpp
     analysis/lyapunov_test.cpp
+    analysis/theorem_verification_test.cpp
+    analysis/time_mode_comparison_test.cpp
   LIBS dcv::analysis)
 
 dcv_add_test_suite(dcv_cli_tests LABEL scenario TIMEOUT 300
@@ -102,7 +105,10 @@ dcv_add_test_suite(dcv_cli_tests LABEL scenario TIMEOUT 300
     cli/run_command_test.cpp
     cli/hostile_input_test.cpp
     cli/lyapunov_command_test.cpp
+    cli/verify_command_test.cpp
+    cli/compare_command_test.cpp
     cli/batch_command_test.cpp
+    cli/stats_command_test.cpp
   LIBS dcv_cli)
 add_dependencies(dcv_cli_tests discoverage)
 

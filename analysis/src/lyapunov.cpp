@@ -110,7 +110,12 @@ LyapunovReport analyse_lyapunov(const RunConfig& config, const MapIndices& indic
         iv.violation = true;
         ++report.flow_violations;
         if (iv.flow_change - iv.flow_change_outer <= iv.tolerance) ++report.flow_violations_outer;
-        LyapunovViolation v{j, iv.t0, iv.t1, std::nullopt, iv.flow_change, iv.tolerance};
+        LyapunovViolation v;
+        v.interval = j;
+        v.t0 = iv.t0;
+        v.t1 = iv.t1;
+        v.delta_H = iv.flow_change;
+        v.tolerance = iv.tolerance;
         if (robots_over == 1) v.robot = robot_over;
         v.largest_robot = iv.largest_robot;
         v.largest_robot_in_fallback = iv.largest_robot_in_fallback;
