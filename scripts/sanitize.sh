@@ -27,6 +27,10 @@ subset_exclude+='|Library/FormerSolverFailures\.Explore/four_rooms_'
 subset_exclude+='|Runs/ClosedLoopStress\.(GeneratedObstacleFields/.*|[A-Za-z]+/continuous.*|LibraryMaps/discrete_eps))'
 # The schema check runs ten `discoverage run`s; its subject is the files, not the sanitizers.
 subset_exclude+='|^cli\.JsonSchemas\.'
+# The analysis module's simulations (seeded runs of verify and compare, 1.3-2.3 s each in
+# Release); the library's own code stays in the subset through the other analysis tests.
+subset_exclude+='|^analysis\.(TheoremVerification\.(Passage|NarrowPassage)PredictionAgreesWithSimulation|TimeModeComparison\.(CoverageDiscreteDescendsHForSmallTauAndReachesTheSameCVT|ExplorationMilestonesAreSecondsAndReproducible))'
+subset_exclude+='|^cli\.(CliCompare\.TextTableAndPlotAreReproducible|CliVerify\.(RunKIsTheRunWithSeedSPlusK|SameCommandGivesByteIdenticalOutput))'
 # OpenMPI's own allocations are not freed at MPI_Finalize: LeakSanitizer would report them.
 subset_exclude+='|^cli\.CliBatch\.MpiRanksTakeRunsDynamically'
 
