@@ -7,6 +7,7 @@ add_library(dcv_analysis
   src/lyapunov.cpp
   src/theorem_verification.cpp
   src/time_mode_comparison.cpp
+  src/vector_field.cpp
 )
 add_library(dcv::analysis ALIAS dcv_analysis)
 target_include_directories(dcv_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

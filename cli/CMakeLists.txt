@@ -8,6 +8,7 @@ add_library(dcv_cli STATIC
   cmd_batch.cpp
   cmd_bounds.cpp
   cmd_compare.cpp
+  cmd_field.cpp
   cmd_import_grid.cpp
   cmd_info.cpp
   cmd_lyapunov.cpp
@@ -15,6 +16,7 @@ add_library(dcv_cli STATIC
   cmd_stats.cpp
   cmd_validate.cpp
   cmd_verify.cpp
+  field_svg.cpp
   line_plot_svg.cpp
   lyapunov_json.cpp
   run_config_json.cpp

@@ -21,6 +21,7 @@ void add_bounds_command(CLI::App& app);
 void add_import_grid_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_lyapunov_command(CLI::App& app);
+void add_field_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_batch_command(CLI::App& app);

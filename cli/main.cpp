@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   dcv::cli::add_import_grid_command(app);
   dcv::cli::add_run_command(app);
   dcv::cli::add_lyapunov_command(app);
+  dcv::cli::add_field_command(app);
   dcv::cli::add_verify_command(app);
   dcv::cli::add_compare_command(app);
   dcv::cli::add_batch_command(app);

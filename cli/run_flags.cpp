@@ -157,6 +157,14 @@ RunConfig assemble_config(const RunFlags& f) {
   return c;
 }
 
+void apply_flags(RunConfig& config, const RunFlags& flags, const std::vector<std::string>& ignore) {
+  FlagOverlay overlay_builder(flags);
+  visit_fields(std::as_const(config), overlay_builder);
+  nlohmann::json overlay = std::move(overlay_builder).result();
+  for (const std::string& key : ignore) overlay.erase(key);
+  apply_config_json(overlay, config, "command line");
+}
+
 void add_run_config_flags(CLI::App& cmd, RunFlags& flags, const std::vector<std::string>& skip) {
   cmd.add_option("--config", flags.config, "Run config JSON (docs/run-config.md)");
   FlagRegistrar registrar(cmd, flags, skip);

@@ -32,6 +32,10 @@ struct RunFlags {
 /// them itself, e.g. `map` given positionally).
 void add_run_config_flags(CLI::App& cmd, RunFlags& flags, const std::vector<std::string>& skip = {});
 
+/// The given flags on top of `config` (a config read elsewhere, e.g. a trace's), except the
+/// top-level keys in `ignore`; not validated. \throws InputError naming the flag.
+void apply_flags(RunConfig& config, const RunFlags& flags, const std::vector<std::string>& ignore = {});
+
 /// The config file of `flags` (or the defaults), the given flags on top, validated.
 /// \throws InputError naming the file or the flag and the field.
 RunConfig assemble_config(const RunFlags& flags);

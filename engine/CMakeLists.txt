@@ -48,6 +48,7 @@ add_library(dcv_engine
   src/strategies/coverage.cpp
   src/strategies/orientation.cpp
   src/strategies/control_law.cpp
+  src/strategies/critical_point.cpp
 )
 add_library(dcv::engine ALIAS dcv_engine)
 target_include_directories(dcv_engine

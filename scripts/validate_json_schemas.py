@@ -5,7 +5,7 @@ Maps: every map of maps/library/ as `discoverage validate --normalised` rewrites
 written by `import-grid` from the ASCII and ROS grids of tests/data/. Traces: `discoverage run`
 for every exploration strategy in both time modes, coverage, and the unicycle, on the
 four-room map (short horizons), and one with its mapping log and analysis (`--analyse`).
-Reports of the analysis subcommands (`lyapunov`, `verify`, `compare`) and the statistics of a
+Reports of the analysis subcommands (`lyapunov`, `verify`, `compare`, `field`) and the statistics of a
 small batch (`stats`). Exit 0 if every file conforms, 1 naming each file and the
 first violation otherwise, 77 (ctest: skipped) if the jsonschema module is missing.
 
@@ -43,7 +43,7 @@ def main():
     trace_schema = load_schema("trace-format.schema.json")
     lyapunov_schema = load_schema("lyapunov.schema.json")
     analysis_schemas = {name: load_schema(f"{name}.schema.json")
-                        for name in ["verify", "compare", "stats"]}
+                        for name in ["verify", "compare", "stats", "field"]}
 
     failures = []
     checked = 0
@@ -133,6 +133,13 @@ def main():
         if run_stdout(["compare"] + common + ["--t-max", "6", "--sagitta", "0.05",
                                               "--steps", "0.1,0.2", "--json"], target):
             check(target, analysis_schemas["compare"])
+        state = out / "state.json"
+        state.write_text(json.dumps({"sensed": [[7.0, 7.5]], "robots": [[7.0, 7.5]]}))
+        target = out / "field.json"
+        if run_stdout(["field", "--map", str(ROOT / "maps" / "library" / "convex_15x10.json"),
+                       "--state", str(state), "--sagitta", "0.05", "--resolution", "0.5",
+                       "--json"], target):
+            check(target, analysis_schemas["field"])
         batch = out / "batch.json"
         batch.write_text(json.dumps({"base": {"map": rooms, "time": "discrete", "robots": 2,
                                               "sagitta": 0.05, "t_max": 8},

@@ -61,6 +61,7 @@ dcv_add_test_suite(dcv_engine_tests LABEL unit TIMEOUT 120
     engine/geometry/contraction_test.cpp
     engine/geometry/library_passages_test.cpp
     engine/strategies/strategy_test.cpp
+    engine/strategies/critical_point_test.cpp
   LIBS dcv::engine PkgConfig::POLYCLIPPING Boost::headers)
 
 dcv_add_test_suite(dcv_integrators_tests LABEL scenario TIMEOUT 300
@@ -95,6 +96,7 @@ dcv_add_test_suite(dcv_analysis_scenario_tests LABEL scenario TIMEOUT 300 PREFIX
     analysis/lyapunov_test.cpp
     analysis/theorem_verification_test.cpp
     analysis/time_mode_comparison_test.cpp
+    analysis/vector_field_test.cpp
   LIBS dcv::analysis)
 
 dcv_add_test_suite(dcv_cli_tests LABEL scenario TIMEOUT 300
@@ -107,6 +109,7 @@ dcv_add_test_suite(dcv_cli_tests LABEL scenario TIMEOUT 300
     cli/lyapunov_command_test.cpp
     cli/verify_command_test.cpp
     cli/compare_command_test.cpp
+    cli/field_command_test.cpp
     cli/batch_command_test.cpp
     cli/stats_command_test.cpp
   LIBS dcv_cli)

@@ -11,7 +11,9 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <stdexcept>
+#include <string_view>
 
 #include "dcv/integrators/cvode_integrator.h"
 #include "dcv/integrators/runge_kutta_integrator.h"
@@ -200,9 +202,14 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
                                  double initial_step, const char* kind = "separatrix") {
       std::vector<Vec2> p = state_positions(dynamics, x);
       loop.sense(t_end, p);
+      const std::vector<Vec2> at_event = p;  // the separatrix's Hessian sees these
       for (const int i : fired) {
         const auto k = static_cast<std::size_t>(i);
-        p[k] = loop.perturb(t_end, k, p[k], kind);
+        if (std::string_view(kind) == "separatrix") {
+          if (const std::optional<Vec2> q = loop.separatrix_event(t_end, k, at_event)) p[k] = *q;
+        } else {
+          p[k] = loop.perturb(t_end, k, p[k], kind);
+        }
       }
       set_state_positions(dynamics, p, x);
       t = t_end;

@@ -2,6 +2,7 @@
 // orientation DisCoverage) and the fallback law p^{k+1} = p^k + v·u^k, ‖u^k‖ ≤ 1 (5.2.2),
 // one mapping update per iteration; time counted in iterations.
 #include <cmath>
+#include <optional>
 
 #include "exploration_loop.h"
 
@@ -50,14 +51,16 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
       for (std::size_t i = 0; i < p.size(); ++i) {
         const Command c = loop.command(view, i);
         // A robot with frontier left whose gradient vanished sits on a separatrix
-        // (Cor. 4.2/4.4): the seeded perturbation replaces its step.
+        // (Cor. 4.2/4.4): the seeded perturbation replaces its step (by_class: only at a
+        // maximum or saddle of H_i, ExplorationLoop::separatrix_event).
+        std::optional<Vec2> perturbed;
         if (!loop.snapshot().share(i).empty() &&
             equilibrium_measure(c) < config.separatrix.gradient_threshold && !coverage &&
             config.strategy != StrategyType::kOrientation) {
-          next[i] = loop.perturb(t, i, p[i]);
-        } else {
-          next[i] = loop.admissible_move(p[i], control_velocity(c, loop.control()));
+          perturbed = loop.separatrix_event(t, i, p);
         }
+        next[i] = perturbed ? *perturbed
+                            : loop.admissible_move(p[i], control_velocity(c, loop.control()));
         longest = std::max(longest, distance(p[i], next[i]));
       }
       // Sense along the step at spacing ≤ mapping_spacing (the end point included).

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 namespace dcv::detail {
@@ -38,6 +40,10 @@ ExplorationLoop::ExplorationLoop(const RunConfig& config, const MapIndices& indi
     if (config.time == TimeMode::kContinuous) {
       escape_.control.wall_slide_distance = config.integration_range;
     }
+  }
+  if (!is_coverage(config.strategy) && config.strategy != StrategyType::kOrientation &&
+      config.strategy != StrategyType::kMinDist) {
+    hessian_.emplace(config.strategy, strategy_parameters(config));
   }
 }
 
@@ -267,18 +273,46 @@ Vec2 ExplorationLoop::admissible_move(Vec2 p, Vec2 d) const {
   return dcv::admissible_move([this](Vec2 a, Vec2 b) { return admissible(a, b); }, p, d);
 }
 
-Vec2 ExplorationLoop::perturb(double t, std::size_t i, Vec2 p, const char* kind) {
+Vec2 ExplorationLoop::perturb(double t, std::size_t i, Vec2 p, const char* kind,
+                              const std::string& note) {
   const double u = static_cast<double>(rng_() >> 11) * 0x1.0p-53;  // portable uniform [0,1)
   const double a = 2.0 * std::numbers::pi * u;
   const double m = config_.separatrix.perturbation;
   const Vec2 q = perturbation_move([this](Vec2 from, Vec2 to) { return admissible(from, to); },
                                    p, Vec2{m * std::cos(a), m * std::sin(a)});
   trace_.events.push_back({t, kind, static_cast<int>(i),
-                           "perturbed by " + std::to_string(distance(p, q)) + " m"});
+                           "perturbed by " + std::to_string(distance(p, q)) + " m" +
+                               (note.empty() ? "" : "; " + note)});
   ++trace_.solver.separatrix_perturbations;
   ++check_perturbations_;
   if (config_.record_mapping_log) pending_jumps_.push_back({i, p, q});
   return q;
+}
+
+std::optional<Vec2> ExplorationLoop::separatrix_event(double t, std::size_t i,
+                                                     const std::vector<Vec2>& positions) {
+  const Vec2 p = positions.at(i);
+  if (!hessian_) return perturb(t, i, p, "separatrix", "no Hessian (no position gradient)");
+  const WorldView view(*snapshot_, positions, headings_);
+  HessianReport h;
+  try {
+    h = hessian_->hessian(view, i);
+  } catch (const std::invalid_argument& e) {
+    // A neighbour p ± h·e_k the strategy refuses (a tangency at ∂Q_ε): the diagnosis is
+    // missing, the run goes on with the thesis's rule.
+    return perturb(t, i, p, "separatrix", std::string("no Hessian (") + e.what() + ")");
+  }
+  char text[160];
+  std::snprintf(text, sizeof text, "%s, Hessian eigenvalues %.6g, %.6g (tolerance %.3g)",
+                to_string(h.kind), h.eigen.values[0], h.eigen.values[1], h.tolerance);
+  const bool unstable =
+      h.kind == CriticalPointClass::kMaximum || h.kind == CriticalPointClass::kSaddle;
+  if (config_.separatrix.perturb == SeparatrixPerturb::kByClass && !unstable) {
+    trace_.events.push_back({t, "separatrix", static_cast<int>(i),
+                             std::string("not perturbed: ") + text + ", left to the law"});
+    return std::nullopt;
+  }
+  return perturb(t, i, p, "separatrix", text);
 }
 
 ExplorationResult ExplorationLoop::finish(double t, RunStatus status, std::string message,

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "dcv/engine/strategies/critical_point.h"
 #include "dcv/integrators/closed_loop_model.h"
 #include "dcv/integrators/control_settings.h"
 #include "dcv/integrators/run_exploration.h"
@@ -62,8 +63,19 @@ class ExplorationLoop {
   /// magnitude config.separatrix.perturbation, moved by dcv::perturbation_move (slides and
   /// halvings until p' is in Q_ε and [p, p'] ⊂ Q; the opposite direction if none is).
   /// Returns p unchanged only if neither direction moves it. Records the event.
-  /// `kind` names the event: "separatrix", or "stall_perturbation" for stall_kick().
-  Vec2 perturb(double t, std::size_t i, Vec2 p, const char* kind = "separatrix");
+  /// `kind` names the event: "separatrix", or "stall_perturbation" for stall_kick(); `note`
+  /// is appended to its detail.
+  Vec2 perturb(double t, std::size_t i, Vec2 p, const char* kind = "separatrix",
+               const std::string& note = "");
+
+  /// A separatrix event of robot i at `positions` (Cor. 4.2/4.4): the Hessian (4.12) of H_i
+  /// at the robot (critical_point.h; the current snapshot, the other robots fixed) classifies
+  /// the point, and the event's detail records the class and the eigenvalues. The seeded
+  /// perturbation follows, unless config.separatrix.perturb is by_class and the point is a
+  /// minimum or degenerate: then the event is recorded "not perturbed" and nullopt returned
+  /// (the law moves the robot). Strategies without a position gradient (orientation,
+  /// MinDist) have no Hessian and are always perturbed.
+  std::optional<Vec2> separatrix_event(double t, std::size_t i, const std::vector<Vec2>& positions);
 
   /// dcv::admissible_move with this run's admissible(): p + d, a slide along ∂Q_ε, or d
   /// halved (admissible_move.h).
@@ -109,6 +121,8 @@ class ExplorationLoop {
   std::unique_ptr<Strategy> strategy_;
   ControlSettings control_;
   std::unique_ptr<Strategy> escape_strategy_;  ///< MinDist, when stall escapes are on
+  /// The Hessian of the separatrix events (strategies with a position gradient).
+  std::optional<HessianProbe> hessian_;
   /// escape_.robots: per robot; empty: no escape under way.
   EscapeCommands escape_;
   double escape_area_ = 0.0;                   ///< explored area (m²) when the escape began

@@ -49,6 +49,10 @@ constexpr Names<StallEscape, 2> kStallEscapes{{
     {StallEscape::kNearestFrontier, "nearest-frontier"},
     {StallEscape::kNone, "none"},
 }};
+constexpr Names<SeparatrixPerturb, 2> kSeparatrixPerturbs{{
+    {SeparatrixPerturb::kAlways, "always"},
+    {SeparatrixPerturb::kByClass, "by_class"},
+}};
 
 template <class E>
 const char* name_of(NameTable<E> table, E value) {
@@ -122,6 +126,7 @@ NameTable<TimeMode> time_mode_names() { return kTimeModes; }
 NameTable<FrontierDensityKind> density_names() { return kDensities; }
 NameTable<HeadingSearchMode> heading_search_names() { return kHeadingSearches; }
 NameTable<StallEscape> stall_escape_names() { return kStallEscapes; }
+NameTable<SeparatrixPerturb> separatrix_perturb_names() { return kSeparatrixPerturbs; }
 NameTable<IntegratorKind> integrator_names() { return kIntegrators; }
 
 const char* to_string(StrategyType v) {
@@ -132,6 +137,7 @@ const char* to_string(TimeMode v) { return name_of(time_mode_names(), v); }
 const char* to_string(FrontierDensityKind v) { return name_of(density_names(), v); }
 const char* to_string(HeadingSearchMode v) { return name_of(heading_search_names(), v); }
 const char* to_string(StallEscape v) { return name_of(stall_escape_names(), v); }
+const char* to_string(SeparatrixPerturb v) { return name_of(separatrix_perturb_names(), v); }
 const char* to_string(IntegratorKind v) { return name_of(integrator_names(), v); }
 
 StrategyParameters strategy_parameters(const RunConfig& c) {

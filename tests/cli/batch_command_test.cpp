@@ -13,7 +13,9 @@
 
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include "cli_harness.h"
 
@@ -97,10 +99,16 @@ TEST(CliBatch, AKilledBatchResumesWithoutRepeatingARun) {
   const auto dir = scratch("resume");
   const std::string batch = write_batch(dir, 6, 25);  // 12 runs of ~0.2 s each
   const std::string out = (dir / "r.jsonl").string();
-  // SIGKILL after one second: the runs in flight are lost, the written lines stay.
-  shell("(exec CLI batch " + batch + " --out " + out + " --jobs 1 2>/dev/null) & pid=$!; sleep 1; "
+  // SIGKILL after one second: the runs in flight are lost, the written lines stay. shell()
+  // runs `cd DIR && COMMAND`: the background job is that list, whose shell execs the batch,
+  // so $! is the batch's own pid.
+  shell("exec CLI batch " + batch + " --out " + out + " --jobs 1 2>/dev/null & pid=$!; sleep 1; "
         "kill -9 $pid; wait $pid");
-  const std::size_t before = read_lines(out).size();
+  // Nothing writes to the file any more.
+  const std::size_t after_kill = read_lines(out).size();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_EQ(read_lines(out).size(), after_kill) << "the killed batch is still running";
+  const std::size_t before = after_kill;
   EXPECT_LT(before, 12u);
   const CliResult again = run_cli("batch " + batch + " --out " + out + " --jobs 2");
   EXPECT_EQ(again.exit_code, 2);  // an existing results file needs --resume
@@ -112,7 +120,8 @@ TEST(CliBatch, AKilledBatchResumesWithoutRepeatingARun) {
   for (const nlohmann::json& j : lines) indices.insert(j["index"].get<std::size_t>());
   EXPECT_EQ(indices.size(), 12u);
   // Another batch's results file is refused.
-  const std::string other = write_batch(dir / "..", 1, 5);
+  std::filesystem::create_directories(dir / "other");
+  const std::string other = write_batch(dir / "other", 1, 5);
   const CliResult foreign = run_cli("batch " + other + " --out " + out + " --resume");
   EXPECT_EQ(foreign.exit_code, 2);
   EXPECT_NE(foreign.err.find("holds a run of batch"), std::string::npos) << foreign.err;

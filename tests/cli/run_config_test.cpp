@@ -166,7 +166,7 @@ TEST(RunConfigJson, DocsListEveryKey) {
       EXPECT_NE(doc.str().find("`" + key + "`"), std::string::npos) << key;
     }
   }
-  EXPECT_EQ(keys, 39);
+  EXPECT_EQ(keys, 41);  // run_config_fields.h: a new field needs its row in docs/run-config.md
 }
 
 TEST(RunConfigJson, GroupsMustBeObjectsAndChoicesListTheirNames) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "dcv/integrators/closed_loop_model.h"
 #include "dcv/integrators/run_exploration.h"
@@ -175,6 +176,60 @@ TEST(Exploration, ImpossibleDynamicsParameterIsNamed) {
     EXPECT_NE(std::string(e.what()).find("unicycle.max_turn_rate"), std::string::npos)
         << e.what();
   }
+}
+
+/// The separatrix events of a one-iteration discrete run from `start` in the rectangle
+/// [0, w] × [0, h], with `perturb`.
+std::vector<TraceEvent> separatrix_events(double w, double h, Vec2 start, double sensing,
+                                          double rbar, SeparatrixPerturb perturb) {
+  PolygonMap map;
+  map.boundary = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+  const MapIndices indices(map);
+  RunConfig c = base_config("rectangle");
+  c.sagitta = 1e-3;
+  c.time = TimeMode::kDiscrete;
+  c.start = {start};
+  c.sensing_range = sensing;
+  c.integration_range = rbar;
+  c.t_max = 1;
+  c.separatrix.perturb = perturb;
+  const ExplorationResult r = run_discrete(c, indices, c.start);
+  std::vector<TraceEvent> events;
+  for (const TraceEvent& e : r.trace.events) {
+    if (e.kind == "separatrix") events.push_back(e);
+  }
+  return events;
+}
+
+// Fig. 4.6a, a maximum of H_i (4.12): one robot right after its first sensing (r = 1 m) in an
+// open room. Perturbed always and by class; the event names the class and the eigenvalues.
+TEST(Exploration, ByClassPerturbsAMaximumOfTheObjective) {
+  for (const SeparatrixPerturb mode : {SeparatrixPerturb::kAlways, SeparatrixPerturb::kByClass}) {
+    const std::vector<TraceEvent> e = separatrix_events(10, 6, {5, 3}, 1.0, 0.5, mode);
+    ASSERT_EQ(e.size(), 1u) << to_string(mode);
+    EXPECT_EQ(e[0].t, 0.0);
+    EXPECT_EQ(e[0].detail.rfind("perturbed by 0.050000 m; maximum, Hessian eigenvalues -0.0387", 0), 0u)
+        << e[0].detail;
+  }
+}
+
+// A minimum: a room of 1 m × 0.6 m inside the r̄-disk (r̄ = 2 m), sensed to r = 0.3 m from its
+// centre. The domain is the whole room, fixed, so the Hessian is 2A_φ·I > 0, and the symmetric
+// density puts the centroid on the robot: an equilibrium with frontier left that is stable.
+// always perturbs it (the thesis's rule); by_class records it and leaves it to the law.
+TEST(Exploration, ByClassLeavesAMinimumOfTheObjectiveToTheLaw) {
+  const std::vector<TraceEvent> always =
+      separatrix_events(1.0, 0.6, {0.5, 0.3}, 0.3, 2.0, SeparatrixPerturb::kAlways);
+  ASSERT_EQ(always.size(), 1u);
+  EXPECT_EQ(always[0].detail.rfind("perturbed by 0.050000 m; minimum, Hessian eigenvalues 1.19", 0), 0u)
+      << always[0].detail;
+  const std::vector<TraceEvent> by_class =
+      separatrix_events(1.0, 0.6, {0.5, 0.3}, 0.3, 2.0, SeparatrixPerturb::kByClass);
+  ASSERT_GE(by_class.size(), 1u);
+  EXPECT_EQ(by_class[0].t, 0.0);
+  EXPECT_EQ(by_class[0].detail.rfind("not perturbed: minimum, Hessian eigenvalues 1.19", 0), 0u)
+      << by_class[0].detail;
+  EXPECT_NE(by_class[0].detail.find("left to the law"), std::string::npos);
 }
 
 }  // namespace

@@ -34,6 +34,13 @@ enum class StallEscape {
   kNearestFrontier,  ///< robots with frontier left follow MinDist (5.2.1) until new area is sensed
 };
 
+/// Which separatrix events (Cor. 4.2/4.4) are perturbed. Every event records the class of the
+/// Hessian (4.12) of H_i at the robot (engine/strategies/critical_point.h).
+enum class SeparatrixPerturb {
+  kAlways,   ///< every event (the thesis's rule: "an arbitrary perturbation must be added")
+  kByClass,  ///< maxima and saddles only; minima and degenerate points are left to the law
+};
+
 /// The continuous run's solver: CVODE's tolerances on the positions (m) and headings (rad)
 /// and its largest step, and the loop's own step rules. The defaults bound the local error
 /// per step by 1e-4 relative + 10 µm, far below the other approximations of a run (the
@@ -65,6 +72,7 @@ struct SeparatrixConfig {
   double gradient_threshold = 1e-6;
   double perturbation = 0.05;        ///< m; magnitude of the seeded random displacement
   StallEscape stall_escape = StallEscape::kNearestFrontier;
+  SeparatrixPerturb perturb = SeparatrixPerturb::kAlways;
 };
 
 struct RunConfig {
@@ -118,6 +126,7 @@ const char* to_string(TimeMode);
 const char* to_string(FrontierDensityKind);
 const char* to_string(HeadingSearchMode);
 const char* to_string(StallEscape);
+const char* to_string(SeparatrixPerturb);
 const char* to_string(IntegratorKind);
 
 /// Checks every value (σ > 0, ranges > 0, ε ≥ 0, N ≥ 1, tolerances > 0, ...: the lower

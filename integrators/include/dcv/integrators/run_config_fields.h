@@ -65,6 +65,7 @@ NameTable<TimeMode> time_mode_names();
 NameTable<FrontierDensityKind> density_names();
 NameTable<HeadingSearchMode> heading_search_names();
 NameTable<StallEscape> stall_escape_names();
+NameTable<SeparatrixPerturb> separatrix_perturb_names();
 NameTable<IntegratorKind> integrator_names();
 
 /// The value named `name` in the table, or empty.
@@ -157,6 +158,8 @@ void visit_fields(Config& c, Visitor& v) {
            c.separatrix.perturbation);
   v.choice({"separatrix.stall_escape", "After the stall perturbations"},
            c.separatrix.stall_escape, stall_escape_names());
+  v.choice({"separatrix.perturb", "Which separatrix events are perturbed (by the Hessian's class)"},
+           c.separatrix.perturb, separatrix_perturb_names());
   v.number({"unicycle.turn_rate_gain", "k_ω of the unicycle [1/s]", kRate, kPositive},
            c.unicycle.turn_rate_gain);
   v.number({"unicycle.max_turn_rate", "ω_max of the unicycle [rad/s]", kRate, kPositive},
