@@ -220,6 +220,21 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       integrator.reinitialise(t, x, initial_step);
     };
     const double min_step = config.solver.min_step;
+    {
+      // A robot that starts on a separatrix (Cor. 4.2/4.4, e.g. at the centre of its first
+      // sensed disk in a symmetric room): the root functions see only crossings, so the start
+      // is checked as the discrete loop checks every iterate, with the same rule (frontier
+      // left, not orientation, whose heading law has no such equilibrium in p).
+      std::vector<double> g(starts.size());
+      model->event_values(t, x, g);
+      std::vector<int> on_separatrix;
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        if (g[i] <= 0.0 && config.strategy != StrategyType::kOrientation) {
+          on_separatrix.push_back(static_cast<int>(i));
+        }
+      }
+      if (!on_separatrix.empty()) end_segment(t, on_separatrix, config.solver.cvode.max_step);
+    }
     bool euler_mode = false;  // the last CVODE step fell below min_step
     double last_failure_t = -1.0;  // time of the last CVODE failure: a second one there ends the run
     while (true) {

@@ -97,28 +97,30 @@ TEST(CliBatch, LinesCarryTheNamedKeysAndDoNotDependOnTheWorkers) {
 
 TEST(CliBatch, AKilledBatchResumesWithoutRepeatingARun) {
   const auto dir = scratch("resume");
-  const std::string batch = write_batch(dir, 6, 25);  // 12 runs of ~0.2 s each
+  const std::string batch = write_batch(dir, 8, 60);  // 16 runs
   const std::string out = (dir / "r.jsonl").string();
-  // SIGKILL after one second: the runs in flight are lost, the written lines stay. shell()
-  // runs `cd DIR && COMMAND`: the background job is that list, whose shell execs the batch,
-  // so $! is the batch's own pid.
-  shell("exec CLI batch " + batch + " --out " + out + " --jobs 1 2>/dev/null & pid=$!; sleep 1; "
-        "kill -9 $pid; wait $pid");
+  // SIGKILL once two runs are written: the runs in flight are lost, the written lines stay.
+  // shell() runs `cd DIR && COMMAND`: the background job is that list, whose shell execs the
+  // batch, so $! is the batch's own pid. (At most 30 s of polling.)
+  shell("exec CLI batch " + batch + " --out " + out + " --jobs 1 2>/dev/null & pid=$!; n=0; "
+        "while [ \"$(cat '" + out + "' 2>/dev/null | wc -l)\" -lt 2 ] && [ $n -lt 600 ]; do "
+        "sleep 0.05; n=$((n+1)); done; kill -9 $pid; wait $pid");
   // Nothing writes to the file any more.
   const std::size_t after_kill = read_lines(out).size();
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ASSERT_EQ(read_lines(out).size(), after_kill) << "the killed batch is still running";
   const std::size_t before = after_kill;
-  EXPECT_LT(before, 12u);
+  EXPECT_GE(before, 2u);
+  EXPECT_LT(before, 16u);
   const CliResult again = run_cli("batch " + batch + " --out " + out + " --jobs 2");
   EXPECT_EQ(again.exit_code, 2);  // an existing results file needs --resume
   const CliResult resumed = run_cli("batch " + batch + " --out " + out + " --jobs 2 --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   const std::vector<nlohmann::json> lines = read_lines(out);
-  EXPECT_EQ(lines.size(), 12u);
+  EXPECT_EQ(lines.size(), 16u);
   std::set<std::size_t> indices;
   for (const nlohmann::json& j : lines) indices.insert(j["index"].get<std::size_t>());
-  EXPECT_EQ(indices.size(), 12u);
+  EXPECT_EQ(indices.size(), 16u);
   // Another batch's results file is refused.
   std::filesystem::create_directories(dir / "other");
   const std::string other = write_batch(dir / "other", 1, 5);

@@ -280,7 +280,10 @@ TEST(RobotDynamics, UnicycleExploresConvexRoomShortHorizon) {
   expect_in_q_epsilon(r.trace, indices, c.epsilon);
   EXPECT_GT(r.trace.samples.back().explored_fraction, r.trace.samples.front().explored_fraction);
   const double travelled = distance(r.final_positions[0], c.start[0]);
-  EXPECT_LE(travelled, c.speed * c.t_max + 1e-6);
+  // v·t, plus the seeded separatrix perturbations (a start at the centre of its first sensed
+  // disk is a maximum of H_i, perturbed at t = 0).
+  const double jumps = c.separatrix.perturbation * static_cast<double>(r.trace.solver.separatrix_perturbations);
+  EXPECT_LE(travelled, c.speed * c.t_max + jumps + 1e-6);
   EXPECT_GT(travelled, 0.1 * c.speed * c.t_max);
   // The trace's heading is the unicycle's δ: 0 at the start, then turning toward the
   // direction of travel (the path's chord over the last second within 0.3 rad of δ).

@@ -52,9 +52,13 @@ TEST(Exploration, ContinuousCentroidalShortHorizon) {
   EXPECT_GT(r.trace.solver.mapping_updates, 4);
   EXPECT_EQ(r.trace.samples.size(), 3u);  // t = 0, 1, 2
   expect_invariants(r.trace, indices, c.epsilon);
-  // Normalised law: each robot moves at speed v, so it travels at most v·t.
+  // Normalised law: each robot moves at speed v, so it travels at most v·t, plus the seeded
+  // perturbations (both start at the centre of their first sensed disk, a maximum of H_i:
+  // Cor. 4.2, perturbed at t = 0).
+  EXPECT_EQ(r.trace.events.front().kind, "separatrix");
+  const double jumps = c.separatrix.perturbation * static_cast<double>(r.trace.solver.separatrix_perturbations);
   for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_LE(distance(r.final_positions[i], c.start[i]), c.speed * c.t_max + 1e-6);
+    EXPECT_LE(distance(r.final_positions[i], c.start[i]), c.speed * c.t_max + jumps + 1e-6);
     EXPECT_GT(distance(r.final_positions[i], c.start[i]), 0.5 * c.speed * c.t_max);
   }
   EXPECT_GT(r.trace.samples.back().explored_fraction, r.trace.samples.front().explored_fraction);
