@@ -26,6 +26,7 @@ nlohmann::ordered_json lyapunov_json(const LyapunovReport& r) {
   j["flow_violations"] = r.flow_violations;
   j["flow_violations_outer"] = r.flow_violations_outer;
   j["flow_violations_fallback"] = r.flow_violations_fallback;
+  j["reduced_violations"] = r.reduced_violations;
   j["largest_flow_increase"] = r.largest_flow_increase;
   j["tolerance"] = r.tolerance;
   j["tolerance_median"] = r.tolerance_median;
@@ -47,7 +48,7 @@ nlohmann::ordered_json lyapunov_json(const LyapunovReport& r) {
   }
   // One column per quantity (compact for runs of thousands of intervals).
   nlohmann::ordered_json series;
-  for (const char* key : {"t0", "t1", "H0", "H1", "H1_next", "flow_change", "flow_change_outer", "predicted_change",
+  for (const char* key : {"t0", "t1", "H0", "H1", "H1_next", "flow_change", "flow_change_outer", "flow_change_reduced", "predicted_change",
                           "jump", "perturbation_change", "tolerance"}) {
     series[key] = nlohmann::ordered_json::array();
   }
@@ -59,12 +60,31 @@ nlohmann::ordered_json lyapunov_json(const LyapunovReport& r) {
     series["H1_next"].push_back(iv.H1_next);
     series["flow_change"].push_back(iv.flow_change);
     series["flow_change_outer"].push_back(iv.flow_change_outer);
+    series["flow_change_reduced"].push_back(iv.flow_change_reduced);
     series["predicted_change"].push_back(finite_or_null(iv.predicted_change));
     series["jump"].push_back(iv.jump);
     series["perturbation_change"].push_back(iv.perturbation_change);
     series["tolerance"].push_back(iv.tolerance);
   }
   j["series"] = std::move(series);
+  if (r.assumption.every > 0) {
+    const AssumptionAlongRun& a = r.assumption;
+    nlohmann::ordered_json ja;
+    ja["every"] = a.every;
+    ja["note"] = a.note;
+    ja["counted"] = a.counted;
+    ja["max_angle_deg"] = finite_or_null(a.max_angle_deg);
+    ja["median_angle_deg"] = finite_or_null(a.median_angle_deg);
+    ja["median_relative_error"] = finite_or_null(a.median_relative_error);
+    ja["share_over_90_deg"] = finite_or_null(a.share_over_90_deg);
+    auto& samples = ja["samples"] = nlohmann::ordered_json::array();
+    for (const AssumptionAlongRun::Sample& s : a.samples) {
+      samples.push_back({{"interval", s.interval}, {"t", s.t}, {"robot", s.robot},
+                         {"angle_deg", finite_or_null(s.angle_deg)},
+                         {"relative_error", finite_or_null(s.relative_error)}, {"counted", s.counted}});
+    }
+    j["assumption_4_2"] = std::move(ja);
+  }
   return j;
 }
 

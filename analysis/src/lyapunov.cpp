@@ -7,6 +7,7 @@
 
 #include "dcv/analysis/replay.h"
 #include "dcv/analysis/team_objective.h"
+#include "dcv/analysis/vector_field.h"
 
 namespace dcv {
 namespace {
@@ -32,7 +33,8 @@ bool decrease_claimed(const RunConfig& config) {
 }  // namespace
 
 LyapunovReport analyse_lyapunov(const RunConfig& config, const MapIndices& indices,
-                                const std::vector<MappingLogEntry>& log) {
+                                const std::vector<MappingLogEntry>& log,
+                                const LyapunovOptions& options) {
   if (log.size() < 2) {
     throw std::invalid_argument("the mapping log has " + std::to_string(log.size()) +
                                 " entries; the Lyapunov analysis needs at least 2");
@@ -51,6 +53,16 @@ LyapunovReport analyse_lyapunov(const RunConfig& config, const MapIndices& indic
   const bool claimed = decrease_claimed(config);
   TeamEvaluation start =
       objective.evaluate(replay.snapshot(), log[0].positions, log[0].headings, log[0].escaping);
+  std::optional<AssumptionProbe> probe;
+  std::vector<AssumptionSample> assumption_samples;
+  report.assumption.every = options.assumption_every;
+  if (options.assumption_every > 0) {
+    if (config.strategy == StrategyType::kOrientation) {
+      report.assumption.note = "orientation has no p-gradient to compare";
+    } else {
+      probe.emplace(config.strategy, strategy_parameters(config));
+    }
+  }
   std::vector<double> tolerances;
   std::size_t signed_intervals = 0, disagreements = 0;
   for (std::size_t j = 0; j + 1 < log.size(); ++j) {
@@ -59,6 +71,16 @@ LyapunovReport analyse_lyapunov(const RunConfig& config, const MapIndices& indic
     // p(t_{j+1}⁻): where the flow brought the robots, before any perturbation at t_{j+1}.
     std::vector<Vec2> flow_end = e1.positions;
     for (const MappingLogJump& m : e1.jumps) flow_end.at(m.robot) = m.from;
+    if (probe && j % options.assumption_every == 0 && e1.t > e0.t) {
+      const WorldView view(replay.snapshot(), e0.positions, e0.headings);
+      for (std::size_t i = 0; i < n; ++i) {
+        const bool escaping = std::find(e0.escaping.begin(), e0.escaping.end(), i) != e0.escaping.end();
+        if (escaping || start.commands[i].mode != RobotMode::kExplore) continue;
+        const AssumptionSample a = probe->measure(view, i);
+        assumption_samples.push_back(a);
+        report.assumption.samples.push_back({j, e0.t, i, a.angle_deg, a.relative_error, a.counted()});
+      }
+    }
     const TeamEvaluation end = objective.evaluate(replay.snapshot(), flow_end, e0.headings, e0.escaping);
     replay.advance_to(j + 1);
     const TeamEvaluation after_update =
@@ -76,6 +98,9 @@ LyapunovReport analyse_lyapunov(const RunConfig& config, const MapIndices& indic
     iv.H1_next = after_update.total_H;
     iv.flow_change = iv.H1 - iv.H0;
     iv.flow_change_outer = end.total_outer - start.total_outer;
+    iv.flow_change_reduced = end.total_reduced - start.total_reduced;
+    iv.tolerance_reduced = start.total_reduced_error + end.total_reduced_error +
+                           kRoundingRelative * (std::abs(start.total_reduced) + std::abs(end.total_reduced));
     iv.jump = iv.H1_next - iv.H1;
     iv.perturbation_change = next.total_H - after_update.total_H;
     iv.tolerance = tolerance_of(start, end);
@@ -123,6 +148,7 @@ LyapunovReport analyse_lyapunov(const RunConfig& config, const MapIndices& indic
         report.violations.push_back(v);
       }
       report.largest_flow_increase = std::max(report.largest_flow_increase, iv.flow_change);
+      if (claimed && iv.flow_change_reduced > iv.tolerance_reduced) ++report.reduced_violations;
       if (std::abs(iv.flow_change) > iv.tolerance && std::isfinite(iv.predicted_change)) {
         ++signed_intervals;
         if ((iv.flow_change > 0.0) != (iv.predicted_change > 0.0)) ++disagreements;
@@ -139,6 +165,14 @@ LyapunovReport analyse_lyapunov(const RunConfig& config, const MapIndices& indic
   if (!tolerances.empty()) {
     std::nth_element(tolerances.begin(), tolerances.begin() + tolerances.size() / 2, tolerances.end());
     report.tolerance_median = tolerances[tolerances.size() / 2];
+  }
+  if (!assumption_samples.empty()) {
+    const AssumptionStatistics st = summarise_assumption(assumption_samples);
+    report.assumption.counted = st.counted;
+    report.assumption.max_angle_deg = st.max_angle_deg;
+    report.assumption.median_angle_deg = st.median_angle_deg;
+    report.assumption.median_relative_error = st.median_relative_error;
+    report.assumption.share_over_90_deg = st.share_over_90_deg;
   }
   report.sign_disagreement_share =
       signed_intervals == 0 ? 0.0 : static_cast<double>(disagreements) / signed_intervals;

@@ -156,6 +156,12 @@ TeamEvaluation TeamObjective::evaluate(const WorldSnapshot& snapshot,
       e.outer[i] = term;
       e.total_outer += term;
     }
+    const bool limited = c.mode == RobotMode::kExplore && !escaping_robot &&
+                         (m.config.strategy == StrategyType::kCentroidal ||
+                          m.config.strategy == StrategyType::kCoverageLimited);
+    const double r2 = m.parameters.integration_range * m.parameters.integration_range;
+    e.total_reduced += limited ? c.objective.H - r2 * c.objective.mass : c.objective.H;
+    e.total_reduced_error += c.objective.H_error + (limited ? r2 * c.objective.mass_error : 0.0);
     e.H[i] = H;
     e.H_error[i] = error;
     e.total_H += H;

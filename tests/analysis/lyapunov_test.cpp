@@ -119,3 +119,29 @@ TEST(Lyapunov, RefusesALogWithoutAnInterval) {
 
 }  // namespace
 }  // namespace dcv
+
+namespace dcv {
+namespace {
+
+TEST(Lyapunov, Objective422RisesAlongItsOwnGradientFlowAndTheCompletedObjectiveDoesNot) {
+  // One explorer in four rooms (nonconvex: (4.22) and (4.23)), far from walls and without
+  // neighbours: (4.22) omits the r̄-circle's boundary term of its own derivative, so it rises
+  // along the law's flow in every interval; with the r̄²·A_φ term of (4.1) (the completed
+  // objective) it never does (docs/analysis.md, finding 1).
+  const MapIndices indices(test::library_map("four_rooms_15x10"));
+  RunConfig c;
+  c.map = "four_rooms_15x10";
+  c.sagitta = 0.05;
+  c.start = {{3.0, 2.5}};
+  c.t_max = 8;
+  c.record_mapping_log = true;
+  const std::vector<MappingLogEntry> log = run_exploration(c, indices, c.start).trace.mapping_log;
+  const LyapunovReport r = analyse_lyapunov(c, indices, log);
+  EXPECT_NE(r.objective.find("(4.22)"), std::string::npos) << r.objective;
+  ASSERT_GT(r.intervals, 20u);
+  EXPECT_GT(r.flow_violations, r.intervals / 2);
+  EXPECT_EQ(r.reduced_violations, 0u);
+}
+
+}  // namespace
+}  // namespace dcv

@@ -33,6 +33,10 @@ struct LyapunovInterval {
   /// them): it moves only through the Voronoi cells, whose boundary terms cancel in
   /// ∂H/∂p_i only where neighbouring robots have the same density.
   double flow_change_outer = 0.0;
+  /// The flow change of the completed objective without its Voronoi term
+  /// (TeamEvaluation::total_reduced), and its tolerance.
+  double flow_change_reduced = 0.0;
+  double tolerance_reduced = 0.0;
   double predicted_change = 0.0;  ///< NaN where the law has no p-gradient
   double jump = 0.0;            ///< H1_next − H1
   /// H(p(t_{j+1}); S_{j+1}) − H1_next: the change made by perturbations at t_{j+1} (0 if none).
@@ -64,6 +68,35 @@ struct JumpStatistics {
   double largest = 0.0;      ///< the jump of largest magnitude (signed)
 };
 
+/// Assumption 4.2 along the run (analyse_lyapunov with assumption_every > 0): the analytic
+/// gradient against the difference gradient of H* with the domain moving with p
+/// (vector_field.h, AssumptionProbe), at the start of every k-th interval, for every
+/// exploring robot.
+struct AssumptionAlongRun {
+  std::size_t every = 0;  ///< 0: not measured
+  struct Sample {
+    std::size_t interval = 0;
+    double t = 0.0;
+    std::size_t robot = 0;
+    double angle_deg = 0.0;
+    double relative_error = 0.0;
+    bool counted = false;  ///< in the statistics (AssumptionSample::counted)
+  };
+  std::vector<Sample> samples;
+  std::size_t counted = 0;
+  double max_angle_deg = 0.0;
+  double median_angle_deg = 0.0;
+  double median_relative_error = 0.0;
+  double share_over_90_deg = 0.0;
+  std::string note;  ///< why nothing was measured (e.g. orientation has no p-gradient)
+};
+
+struct LyapunovOptions {
+  /// Measure Assumption 4.2 at every k-th interval's start (0: not at all; each measurement
+  /// costs ~5 commands at a tightened quadrature per robot).
+  std::size_t assumption_every = 0;
+};
+
 struct LyapunovReport {
   std::string objective;     ///< which H (TeamObjective::objective_name)
   std::string rate;          ///< which Ḣ the prediction uses
@@ -76,6 +109,10 @@ struct LyapunovReport {
   /// Violations whose largest rise is a robot in fallback mode: its objective J_1 over the
   /// visible part of its cell grows as more of the cell comes into view (Assumption 4.2).
   std::size_t flow_violations_fallback = 0;
+  /// Intervals in which the completed objective without its Voronoi term,
+  /// Σ [J_φ(D_i) − r̄²·A_φ(D_i)], rose beyond its tolerance: what remains when the r̄-circle's
+  /// boundary term, absent from (4.22) but not from its gradient (4.23), is accounted for.
+  std::size_t reduced_violations = 0;
   double largest_flow_increase = 0.0;  ///< max(0, max ΔH_flow)
   double tolerance = 0.0;              ///< the largest tolerance of any interval
   double tolerance_median = 0.0;
@@ -83,11 +120,13 @@ struct LyapunovReport {
   double sign_disagreement_share = 0.0;
   JumpStatistics jumps;
   std::vector<LyapunovViolation> violations;
+  AssumptionAlongRun assumption;
 };
 
 /// Analyses a recorded run. \throws std::invalid_argument for a log of fewer than 2 entries
 /// or entries whose robot counts differ from the config's.
 LyapunovReport analyse_lyapunov(const RunConfig& config, const MapIndices& indices,
-                                const std::vector<MappingLogEntry>& log);
+                                const std::vector<MappingLogEntry>& log,
+                                const LyapunovOptions& options = {});
 
 }  // namespace dcv

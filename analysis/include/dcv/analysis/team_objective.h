@@ -34,6 +34,13 @@ struct TeamEvaluation {
   std::vector<double> outer;
   double total_H = 0.0;           ///< Σ H_i
   double total_outer = 0.0;       ///< Σ outer
+  /// Σ_i [J_φ(D_i, p_i) − r̄²·A_φ(D_i)] over the robots exploring with an r̄-limited domain
+  /// (centroidal, coverage limited; J_φ alone for the others): the completed objective
+  /// J_φ(D) + r̄²·A_φ(V_i \ D) without its Σ r̄²·A_φ(V_i), which is constant in p only for one
+  /// density shared by all robots. Its gradient is (4.7)/(4.23) exactly up to the shadow
+  /// boundaries of D behind reflex vertices (Assumption 4.2; vector_field.h).
+  double total_reduced = 0.0;
+  double total_reduced_error = 0.0;
   double total_error = 0.0;       ///< Σ H_error
   /// ṗ_i of the law in use: the closed-loop model's right-hand side for first-order
   /// dynamics (normalised, single integrator); empty for the unicycle and the double
