@@ -102,10 +102,12 @@ void write_mode(nlohmann::ordered_json& j, const ModeRun& m) {
   j["snapshot_rebuilds"] = m.snapshot_rebuilds;
   j["final_positions"] = point_list(m.final_positions);
   j["lyapunov_rise_share"] = optional_json(m.lyapunov.rise_share);
+  j["lyapunov_rise_share_completed"] = optional_json(m.lyapunov.completed_rise_share);
   j["lyapunov"] = {{"objective", m.lyapunov.objective},
                    {"decrease_claimed", m.lyapunov.decrease_claimed},
                    {"intervals", m.lyapunov.intervals},
                    {"flow_violations", m.lyapunov.flow_violations},
+                   {"completed_violations", m.lyapunov.completed_violations},
                    {"largest_flow_increase", m.lyapunov.largest_flow_increase}};
   nlohmann::ordered_json t = nlohmann::ordered_json::array();
   nlohmann::ordered_json f = nlohmann::ordered_json::array();

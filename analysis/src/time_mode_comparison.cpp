@@ -36,9 +36,12 @@ LyapunovRise lyapunov_rise(const RunConfig& config, const MapIndices& indices,
   out.intervals = report.intervals;
   out.flow_violations = report.flow_violations;
   out.largest_flow_increase = report.largest_flow_increase;
+  out.completed_violations = report.reduced_violations;
   if (report.intervals > 0) {
     out.rise_share =
         static_cast<double>(report.flow_violations) / static_cast<double>(report.intervals);
+    out.completed_rise_share =
+        static_cast<double>(report.reduced_violations) / static_cast<double>(report.intervals);
   }
   return out;
 }

@@ -93,6 +93,11 @@ struct LyapunovRise {
   /// (orientation: the analysis is then not run at all).
   std::optional<double> rise_share;
   double largest_flow_increase = 0.0;
+  /// Intervals in which the completed objective Σ [J_φ(D_i) − r̄²·A_φ(D_i)] rose
+  /// (LyapunovReport::reduced_violations), and their share: (4.22) omits the r̄-circle's
+  /// boundary term of its derivative, the completed objective does not (docs/analysis.md).
+  std::size_t completed_violations = 0;
+  std::optional<double> completed_rise_share;
 };
 
 /// A trace sample in seconds.
