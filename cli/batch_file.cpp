@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_common.h"
 #include "dcv/analysis/batch_plan.h"
 #include "dcv/maps/input_error.h"
 #include "dcv/maps/json_input.h"
@@ -12,17 +13,6 @@
 
 namespace dcv::cli {
 namespace {
-
-std::string fnv1a_hex(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
 
 /// The config of `base` with `params` on top, validated; errors name the combination.
 RunConfig combination_config(const nlohmann::json& base,
@@ -60,7 +50,7 @@ BatchSpec read_batch_file(const std::string& path) {
     }
   }
   BatchSpec spec;
-  spec.id = fnv1a_hex(j.dump());  // nlohmann::json sorts keys: formatting does not matter
+  spec.id = content_hash(j.dump());  // nlohmann::json sorts keys: formatting does not matter
   if (!j.contains("base") || !j.at("base").is_object()) {
     throw InputError(path, "base", "must be a run config object (docs/run-config.md)");
   }

@@ -1,23 +1,12 @@
 #include "batch_results_json.h"
 
-#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "dcv/maps/input_error.h"
 #include "dcv/maps/json_input.h"
+#include "trace_json.h"
 
 namespace dcv::cli {
-namespace {
-
-std::string milestone_key(double fraction) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%g", fraction);
-  std::string s = buf;
-  if (s.find('.') == std::string::npos) s += ".0";
-  return s;
-}
-
-}  // namespace
 
 std::string result_line(const BatchRunResult& r) {
   nlohmann::ordered_json j;

@@ -1,5 +1,6 @@
 #include "cli_common.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <vector>
@@ -27,6 +28,17 @@ MapFacts MapReport::facts() const {
   f.narrowest_passage = passages.narrowest_passage();
   f.delta_max = passages.delta_max;
   return f;
+}
+
+std::string content_hash(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
 }
 
 std::string fixed(double value, int digits) {

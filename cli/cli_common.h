@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,9 @@ struct MapReport {
   MapFacts facts() const;
 };
 MapReport analyse_map(const PolygonMap& map);
+
+/// 64-bit FNV-1a of `text` as 16 hex digits: the content ids of maps (traces) and batches.
+std::string content_hash(std::string_view text);
 
 /// Fixed-point text with `digits` decimals (for human-readable output only; JSON output
 /// keeps full double precision).

@@ -24,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "svg_text.h"
 #include "atomic_file.h"
 #include "batch_results_json.h"
 #include "cli_common.h"
@@ -85,14 +86,6 @@ std::vector<GroupStatistics> compute(const std::string& file, const ResultsFile&
 
 // ---------------------------------------------------------------------------------------------
 // Shared formatting
-
-std::string milestone_key(double fraction) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%g", fraction);
-  std::string s = buf;
-  if (s.find('.') == std::string::npos) s += ".0";
-  return s;
-}
 
 std::string percent_name(double fraction) {
   char buf[16];
@@ -318,30 +311,12 @@ std::string csv_table(const std::vector<GroupStatistics>& groups) {
 // ---------------------------------------------------------------------------------------------
 // SVG helpers
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", std::abs(v) < 5e-3 ? 0.0 : v);
-  return buf;
-}
+std::string num(double v) { return fixed_number(std::abs(v) < 5e-3 ? 0.0 : v, 2); }
 
 std::string tick_label(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", std::abs(v) < 1e-12 ? 0.0 : v);
   return buf;
-}
-
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (const char ch : text) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
 }
 
 /// A "nice" step (1, 2, 5 × 10^k) giving about `count` ticks over [0, hi].

@@ -9,6 +9,8 @@
 #include <map>
 #include <sstream>
 
+#include "svg_text.h"
+
 namespace dcv::cli {
 namespace {
 
@@ -44,25 +46,7 @@ constexpr AngleBin kAngleBins[] = {
     {90.0, "#d73027", "angle > 90 deg (ascends H*)"},
 };
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f", v);
-  return buf;
-}
-
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
+std::string num(double v) { return fixed_number(v, 4); }
 
 class Canvas {
  public:

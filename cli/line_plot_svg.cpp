@@ -6,33 +6,17 @@
 #include <cstdio>
 #include <limits>
 
+#include "svg_text.h"
+
 namespace dcv::cli {
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+std::string num(double v) { return fixed_number(v, 2); }
 
 std::string label_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", std::abs(v) < 1e-12 ? 0.0 : v);
   return buf;
-}
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
 }
 
 struct Range {
@@ -93,7 +77,7 @@ std::string render_line_plot(const LinePlot& plot) {
                     "\" height=\"" + num(plot.height) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
   svg += "<text x=\"" + num(plot.width / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" +
-         escape(plot.title) + "</text>\n";
+         xml_escape(plot.title) + "</text>\n";
   // Axes, ticks and grid.
   svg += "<rect x=\"" + num(left) + "\" y=\"" + num(top) + "\" width=\"" + num(w) + "\" height=\"" +
          num(h) + "\" fill=\"none\" stroke=\"#000000\"/>\n";
@@ -115,12 +99,12 @@ std::string render_line_plot(const LinePlot& plot) {
              label_number(v) + "</text>\n";
     }
     svg += "<text transform=\"translate(" + num(plot.width - 18) + "," + num(top + h / 2) +
-           ") rotate(90)\" text-anchor=\"middle\">" + escape(plot.y2_label) + "</text>\n";
+           ") rotate(90)\" text-anchor=\"middle\">" + xml_escape(plot.y2_label) + "</text>\n";
   }
   svg += "<text x=\"" + num(left + w / 2) + "\" y=\"" + num(plot.height - 14) +
-         "\" text-anchor=\"middle\">" + escape(plot.x_label) + "</text>\n";
+         "\" text-anchor=\"middle\">" + xml_escape(plot.x_label) + "</text>\n";
   svg += "<text transform=\"translate(18," + num(top + h / 2) + ") rotate(-90)\" text-anchor=\"middle\">" +
-         escape(plot.y_label) + "</text>\n";
+         xml_escape(plot.y_label) + "</text>\n";
   for (const double m : plot.x_marks) {
     if (!std::isfinite(m)) continue;
     svg += "<line x1=\"" + num(X(m)) + "\" y1=\"" + num(top) + "\" x2=\"" + num(X(m)) + "\" y2=\"" +
@@ -155,7 +139,7 @@ std::string render_line_plot(const LinePlot& plot) {
     svg += "<line x1=\"" + num(left + 10) + "\" y1=\"" + num(ly - 4) + "\" x2=\"" + num(left + 34) +
            "\" y2=\"" + num(ly - 4) + "\" stroke=\"" + s.color + "\" stroke-width=\"2\"" +
            (s.dashed ? " stroke-dasharray=\"6,4\"" : "") + "/>\n";
-    svg += "<text x=\"" + num(left + 40) + "\" y=\"" + num(ly) + "\">" + escape(s.label) +
+    svg += "<text x=\"" + num(left + 40) + "\" y=\"" + num(ly) + "\">" + xml_escape(s.label) +
            (s.right_axis ? " (right axis)" : "") + "</text>\n";
     ly += 16;
   }

@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "svg_text.h"
+
 namespace dcv::cli {
 namespace {
 
@@ -17,25 +19,7 @@ constexpr const char* kCell = "#1f77b4";
 constexpr const char* kRobotColours[] = {"#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd",
                                          "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f", v);
-  return buf;
-}
-
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
+std::string num(double v) { return fixed_number(v, 4); }
 
 class Canvas {
  public:

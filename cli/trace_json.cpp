@@ -20,6 +20,9 @@ nlohmann::ordered_json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json();
 }
 
+
+}  // namespace
+
 std::string milestone_key(double fraction) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "%g", fraction);
@@ -28,18 +31,8 @@ std::string milestone_key(double fraction) {
   return s;
 }
 
-}  // namespace
-
 std::string map_content_hash(const PolygonMap& map) {
-  const std::string text = map_to_json(map);
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return content_hash(map_to_json(map));
 }
 
 nlohmann::ordered_json trace_to_json(const RunConfig& config, const PolygonMap& map,

@@ -11,6 +11,10 @@
 
 namespace dcv::cli {
 
+/// "0.9", "0.95", "0.98", "1.0": the key of a milestone fraction in traces, results lines and
+/// reports.
+std::string milestone_key(double fraction);
+
 /// 64-bit FNV-1a of the normalised map's JSON form, as 16 hex digits: identifies the
 /// geometry a trace was computed on, independently of the file's formatting.
 std::string map_content_hash(const PolygonMap& map);

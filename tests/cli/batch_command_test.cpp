@@ -23,10 +23,7 @@ namespace dcv::test {
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("dcv_batch_test_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return scratch_dir("batch_test_" + name);
 }
 
 std::vector<nlohmann::json> read_lines(const std::filesystem::path& p) {

@@ -9,16 +9,19 @@
 #include <sstream>
 
 namespace dcv::test {
-namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
+std::string slurp(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
 
-}  // namespace
+std::filesystem::path scratch_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dcv_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 std::string source_path(const std::string& relative) {
   return std::string(DCV_SOURCE_DIR) + "/" + relative;

@@ -13,17 +13,8 @@
 namespace dcv::test {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("dcv_compare_test_" + name);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return scratch_dir("compare_test_" + name);
 }
 
 /// Two robots from the map's starts through the 1.2 m passage, r̄ = 0.25 m below the bound

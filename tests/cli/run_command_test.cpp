@@ -15,17 +15,8 @@
 namespace dcv::test {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("dcv_run_test_" + name);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return scratch_dir("run_test_" + name);
 }
 
 const std::string kShortRun =
