@@ -19,12 +19,7 @@ std::string result_line(const BatchRunResult& r) {
   j["params"] = std::move(params);
   j["status"] = r.status;
   j["message"] = r.message;
-  nlohmann::ordered_json milestones = nlohmann::ordered_json::object();
-  for (std::size_t k = 0; k < kMilestoneFractions.size(); ++k) {
-    milestones[milestone_key(kMilestoneFractions[k])] =
-        r.milestones[k] ? nlohmann::ordered_json(*r.milestones[k]) : nlohmann::ordered_json();
-  }
-  j["milestones"] = std::move(milestones);
+  j["milestones"] = milestones_json(r.milestones);
   j["final_time"] = r.final_time;
   j["mapping_updates"] = r.mapping_updates;
   j["wall_seconds"] = r.wall_seconds;

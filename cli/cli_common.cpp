@@ -30,6 +30,19 @@ MapFacts MapReport::facts() const {
   return f;
 }
 
+nlohmann::ordered_json conditions_json(const RangeBounds& bounds) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const Condition& c : bounds.conditions) {
+    a.push_back({{"equation", c.equation},
+                 {"quantity", c.quantity},
+                 {"relation", c.relation},
+                 {"value", c.value},
+                 {"limit", c.limit},
+                 {"holds", c.holds}});
+  }
+  return a;
+}
+
 std::string content_hash(std::string_view text) {
   std::uint64_t h = 1469598103934665603ull;
   for (const unsigned char c : text) {

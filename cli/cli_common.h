@@ -27,6 +27,10 @@ struct MapReport {
 };
 MapReport analyse_map(const PolygonMap& map);
 
+/// The conditions of `bounds --json` (and `verify --json`): one object each, {equation,
+/// quantity, relation, value, limit, holds}.
+nlohmann::ordered_json conditions_json(const RangeBounds& bounds);
+
 /// 64-bit FNV-1a of `text` as 16 hex digits: the content ids of maps (traces) and batches.
 std::string content_hash(std::string_view text);
 

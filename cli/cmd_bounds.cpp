@@ -44,15 +44,7 @@ nlohmann::ordered_json bounds_json(const PolygonMap& map, const BoundsOptions& o
   j["integration_range_max"] = optional_json(b.integration_range_max);
   j["sensing_range_min"] = b.sensing_range_min;
   j["time_optimal_iterations"] = optional_json(b.time_optimal_iterations);
-  j["conditions"] = nlohmann::ordered_json::array();
-  for (const Condition& c : b.conditions) {
-    j["conditions"].push_back({{"equation", c.equation},
-                               {"quantity", c.quantity},
-                               {"relation", c.relation},
-                               {"value", c.value},
-                               {"limit", c.limit},
-                               {"holds", c.holds}});
-  }
+  j["conditions"] = conditions_json(b);
   j["notes"] = b.notes;
   return j;
 }

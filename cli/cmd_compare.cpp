@@ -28,6 +28,7 @@
 #include "line_plot_svg.h"
 #include "run_config_json.h"
 #include "run_flags.h"
+#include "trace_json.h"
 
 namespace dcv::cli {
 namespace {
@@ -79,19 +80,11 @@ nlohmann::ordered_json point_list(const std::vector<Vec2>& points) {
   return a;
 }
 
-/// The trace's milestone keys (docs/trace-format.md), values in seconds.
-nlohmann::ordered_json milestones_json(const ModeRun& m) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  const char* keys[] = {"0.9", "0.95", "0.98", "1.0"};
-  for (std::size_t k = 0; k < m.milestones.size(); ++k) j[keys[k]] = optional_json(m.milestones[k]);
-  return j;
-}
-
 /// One loop's run into `j` (after the keys already there).
 void write_mode(nlohmann::ordered_json& j, const ModeRun& m) {
   j["status"] = to_string(m.status);
   j["status_message"] = m.status_message;
-  j["milestones"] = milestones_json(m);
+  j["milestones"] = milestones_json(m.milestones);  // in seconds
   j["final_time"] = m.final_time;
   j["explored_fraction"] = m.explored_fraction;
   j["path_length"] = m.path_length;

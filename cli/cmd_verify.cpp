@@ -22,6 +22,7 @@
 #include "dcv/maps/input_error.h"
 #include "run_config_json.h"
 #include "run_flags.h"
+#include "trace_json.h"
 
 namespace dcv::cli {
 namespace {
@@ -46,29 +47,6 @@ nlohmann::ordered_json optional_json(const std::optional<double>& v) {
 nlohmann::ordered_json point_list(const std::vector<Vec2>& points) {
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
   for (const Vec2& p : points) a.push_back({p.x, p.y});
-  return a;
-}
-
-/// The trace's milestone keys (docs/trace-format.md): "0.9", "0.95", "0.98", "1.0".
-nlohmann::ordered_json milestones_json(
-    const std::array<std::optional<double>, kMilestoneFractions.size()>& m) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  const char* keys[] = {"0.9", "0.95", "0.98", "1.0"};
-  for (std::size_t k = 0; k < m.size(); ++k) j[keys[k]] = optional_json(m[k]);
-  return j;
-}
-
-/// The conditions exactly as `bounds --json` writes them.
-nlohmann::ordered_json conditions_json(const RangeBounds& b) {
-  nlohmann::ordered_json a = nlohmann::ordered_json::array();
-  for (const Condition& c : b.conditions) {
-    a.push_back({{"equation", c.equation},
-                 {"quantity", c.quantity},
-                 {"relation", c.relation},
-                 {"value", c.value},
-                 {"limit", c.limit},
-                 {"holds", c.holds}});
-  }
   return a;
 }
 

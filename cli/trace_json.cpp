@@ -31,6 +31,15 @@ std::string milestone_key(double fraction) {
   return s;
 }
 
+nlohmann::ordered_json milestones_json(
+    const std::array<std::optional<double>, kMilestoneFractions.size()>& milestones) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (std::size_t k = 0; k < kMilestoneFractions.size(); ++k) {
+    j[milestone_key(kMilestoneFractions[k])] = optional_number(milestones[k]);
+  }
+  return j;
+}
+
 std::string map_content_hash(const PolygonMap& map) {
   return content_hash(map_to_json(map));
 }
@@ -71,10 +80,7 @@ nlohmann::ordered_json trace_to_json(const RunConfig& config, const PolygonMap& 
     je["detail"] = e.detail;
     events.push_back(std::move(je));
   }
-  auto& milestones = j["milestones"] = nlohmann::ordered_json::object();
-  for (std::size_t k = 0; k < kMilestoneFractions.size(); ++k) {
-    milestones[milestone_key(kMilestoneFractions[k])] = optional_number(trace.milestones[k]);
-  }
+  j["milestones"] = milestones_json(trace.milestones);
   const SolverSummary& s = trace.solver;
   j["solver"] = {{"steps", s.steps},
                  {"rhs_evaluations", s.rhs_evaluations},

@@ -2,7 +2,9 @@
 /// \file
 /// The JSON form of a run's trace (docs/trace-format.md, docs/trace-format.schema.json).
 
+#include <array>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "dcv/integrators/run_config.h"
@@ -14,6 +16,11 @@ namespace dcv::cli {
 /// "0.9", "0.95", "0.98", "1.0": the key of a milestone fraction in traces, results lines and
 /// reports.
 std::string milestone_key(double fraction);
+
+/// `{"0.9": t, "0.95": t, "0.98": t, "1.0": t}`, null where a fraction was not reached: the
+/// milestones object of traces, results lines and the analysis reports.
+nlohmann::ordered_json milestones_json(
+    const std::array<std::optional<double>, kMilestoneFractions.size()>& milestones);
 
 /// 64-bit FNV-1a of the normalised map's JSON form, as 16 hex digits: identifies the
 /// geometry a trace was computed on, independently of the file's formatting.
