@@ -80,6 +80,7 @@ Picture make_picture(const PolygonMap& map, const MapIndices& indices, const Run
     robot.position = result.final_positions[i];
     for (const TraceSample& s : samples) robot.trajectory.push_back(s.robots[i].position);
     robot.fallback = !samples.empty() && samples.back().robots[i].mode == RobotMode::kFallback;
+    robot.failed = !samples.empty() && samples.back().robots[i].failed;
     pic.robots.push_back(std::move(robot));
   }
   pic.sensing_range = config.sensing_range;
@@ -103,7 +104,10 @@ struct RunCommandFlags {
 void run(const RunCommandFlags& command_flags) {
   const RunFlags& flags = command_flags.config;
   RunConfig config = assemble_config(flags);
-  if (command_flags.analyse) config.record_mapping_log = true;
+  if (command_flags.analyse) {
+    config.record_mapping_log = true;
+    validate(config, flags.config.empty() ? std::string("command line") : flags.config);
+  }
   const PolygonMap map = load_map_reporting(config.map);
   if (const std::string why = explored_set_limit_violation(map); !why.empty()) {
     throw InputError(config.map, "", "cannot be explored: " + why);

@@ -100,6 +100,29 @@ class JsonReader {
       }
     }
   }
+  void failures(const FieldSpec& f, std::vector<RobotFailure>& out) {
+    const auto* v = find(f);
+    if (!v) return;
+    const auto fault = "must be an array of {\"robot\": index, \"t\": time}";
+    if (!v->is_array()) throw InputError(where_, f.key, fault);
+    out.clear();
+    for (std::size_t k = 0; k < v->size(); ++k) {
+      const std::string at = std::string(f.key) + "[" + std::to_string(k) + "]";
+      const nlohmann::json& e = (*v)[k];
+      if (!e.is_object()) throw InputError(where_, at, fault);
+      for (const auto& [key, unused] : e.items()) {
+        if (key != "robot" && key != "t") throw InputError(where_, at + "." + key, "unknown key");
+      }
+      if (!e.contains("robot")) throw InputError(where_, at + ".robot", "is required");
+      if (!e.contains("t")) throw InputError(where_, at + ".t", "is required");
+      RobotFailure failure;
+      failure.robot = static_cast<int>(read_integer(e["robot"], where_, at + ".robot", 1000000));
+      if (!e["t"].is_number()) throw InputError(where_, at + ".t", "must be a number");
+      failure.t = e["t"].get<double>();
+      check_upper_limit({(at + ".t").c_str(), "", f.max}, failure.t, where_);
+      out.push_back(failure);
+    }
+  }
   void boolean(const FieldSpec& f, bool& out) {
     if (const auto* v = find(f)) {
       if (!v->is_boolean()) throw InputError(where_, f.key, "must be true or false");
@@ -167,6 +190,14 @@ class JsonWriter {
   }
   void seed(const FieldSpec& f, std::uint64_t v) { slot(f) = v; }
   void boolean(const FieldSpec& f, bool v) { slot(f) = v; }
+  /// Written only when there are failures: a config without them reads back the same, and
+  /// the traces of runs without failures keep their bytes.
+  void failures(const FieldSpec& f, const std::vector<RobotFailure>& v) {
+    if (v.empty()) return;
+    nlohmann::ordered_json& a = slot(f);
+    a = nlohmann::ordered_json::array();
+    for (const RobotFailure& e : v) a.push_back({{"robot", e.robot}, {"t", e.t}});
+  }
   nlohmann::ordered_json result() && { return std::move(j_); }
 
  private:

@@ -28,6 +28,7 @@ std::string flag_name(const char* key) {
 }
 
 Vec2 parse_point(const std::string& text, std::size_t index);
+nlohmann::json parse_failure(const std::string& text, std::size_t index);
 
 /// One flag per field of run_config_fields.h (a visitor).
 class FlagRegistrar {
@@ -49,6 +50,9 @@ class FlagRegistrar {
   }
   void points(const FieldSpec& f, const std::vector<Vec2>&) {
     if (!skipped(f)) cmd_.add_option(flag_name(f.key), flags_.start, f.help);
+  }
+  void failures(const FieldSpec& f, const std::vector<RobotFailure>&) {
+    if (!skipped(f)) cmd_.add_option("--failure", flags_.failures, f.help);
   }
 
  private:
@@ -101,6 +105,14 @@ class FlagOverlay {
       a.push_back({p.x, p.y});
     }
   }
+  void failures(const FieldSpec& f, const std::vector<RobotFailure>&) {
+    if (flags_.failures.empty()) return;
+    nlohmann::json& a = slot(f);
+    a = nlohmann::json::array();
+    for (std::size_t k = 0; k < flags_.failures.size(); ++k) {
+      a.push_back(parse_failure(flags_.failures[k], k));
+    }
+  }
   nlohmann::json result() && { return std::move(j_); }
 
  private:
@@ -138,6 +150,19 @@ Vec2 parse_point(const std::string& text, std::size_t index) {
     throw InputError("", where, "must be x,y (two numbers), got '" + text + "'");
   }
   return Vec2{x, y};
+}
+
+/// "ROBOT@T" → {"robot": ROBOT, "t": T}; the reader checks the values.
+nlohmann::json parse_failure(const std::string& text, std::size_t index) {
+  const std::string where = "--failure[" + std::to_string(index) + "]";
+  std::istringstream in(text);
+  long robot = 0;
+  double t = 0;
+  char at = 0;
+  if (!(in >> robot >> at >> t) || at != '@' || !(in >> std::ws).eof() || !std::isfinite(t)) {
+    throw InputError("", where, "must be ROBOT@T (a robot index and a time), got '" + text + "'");
+  }
+  return {{"robot", robot}, {"t", t}};
 }
 
 }  // namespace

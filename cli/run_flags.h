@@ -25,6 +25,7 @@ struct RunFlags {
   /// (run_config_fields.h); std::map: the references CLI11 holds stay valid.
   std::map<std::string, std::optional<std::string>> fields;
   std::vector<std::string> start;  ///< --start x,y (repeatable)
+  std::vector<std::string> failures;  ///< --failure ROBOT@T (repeatable)
 };
 
 /// Registers `--config` and one flag per config field on `cmd`, storing into `flags` (which

@@ -105,6 +105,15 @@ std::string render_svg(const Picture& pic, double ppm) {
       o << "<path d=\"" << c.polyline(r.trajectory) << "\" fill=\"none\" stroke=\"" << colour
         << "\" stroke-width=\"" << stroke << "\"/>\n";
     }
+    if (r.failed) {  // a cross where it stopped; it senses and integrates nothing
+      const double h = std::max(4.0 / ppm, 0.12);  // m
+      const Vec2 p = r.position;
+      o << "<path d=\"M" << c.x(p.x - h) << ' ' << c.y(p.y - h) << 'L' << c.x(p.x + h) << ' '
+        << c.y(p.y + h) << 'M' << c.x(p.x - h) << ' ' << c.y(p.y + h) << 'L' << c.x(p.x + h)
+        << ' ' << c.y(p.y - h) << "\" stroke=\"" << colour << "\" stroke-width=\""
+        << num(2 * std::max(1.0, 0.02 * ppm)) << "\"/>\n";
+      continue;
+    }
     if (pic.sensing_range > 0) {
       o << "<circle cx=\"" << c.x(r.position.x) << "\" cy=\"" << c.y(r.position.y) << "\" r=\""
         << c.len(pic.sensing_range) << "\" fill=\"none\" stroke=\"" << colour

@@ -15,6 +15,7 @@ struct PictureRobot {
   Vec2 position;
   std::vector<Vec2> trajectory;  ///< from the start to `position`
   bool fallback = false;
+  bool failed = false;  ///< drawn as a cross, without its ranges (config failures)
 };
 
 struct Picture {

@@ -65,7 +65,7 @@ nlohmann::ordered_json trace_to_json(const RunConfig& config, const PolygonMap& 
     for (const RobotSample& r : s.robots) {
       robots.push_back({{"position", point(r.position)},
                         {"heading", r.heading},
-                        {"mode", to_string(r.mode)},
+                        {"mode", r.failed ? "failed" : to_string(r.mode)},
                         {"target", point(r.target)},
                         {"gradient_norm", r.gradient_norm},
                         {"H", r.H},
@@ -228,8 +228,9 @@ class TraceReader {
         RobotSample r;
         r.position = point_at(member(robots[i], "position", rp), rp + "position");
         r.heading = number(member(robots[i], "heading", rp), rp + "heading");
-        r.mode = text(member(robots[i], "mode", rp), rp + "mode") == "fallback" ? RobotMode::kFallback
-                                                                             : RobotMode::kExplore;
+        const std::string mode = text(member(robots[i], "mode", rp), rp + "mode");
+        r.mode = mode == "fallback" ? RobotMode::kFallback : RobotMode::kExplore;
+        r.failed = mode == "failed";
         r.target = point_at(member(robots[i], "target", rp), rp + "target");
         r.gradient_norm = number(member(robots[i], "gradient_norm", rp), rp + "gradient_norm");
         r.H = number(member(robots[i], "H", rp), rp + "H");

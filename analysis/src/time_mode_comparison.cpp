@@ -187,6 +187,10 @@ TimeModeComparison compare_time_modes(const RunConfig& config, const MapIndices&
                                       const std::vector<Vec2>& starts,
                                       const std::vector<double>& steps) {
   if (steps.empty()) throw InputError("", "steps", "must list at least one step");
+  if (!config.failures.empty()) {
+    throw InputError("", "failures",
+                     "are not supported by compare (it replays the mapping log of all N robots)");
+  }
   std::vector<RunConfig> discrete;  // every config first: bad input before any run
   for (const double s : steps) discrete.push_back(discrete_config(config, s));
 

@@ -8,6 +8,7 @@
 // Filippov (sliding) motion, until the robots have travelled one mapping spacing or
 // max_step has passed, and then gives CVODE the next segment again.
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -148,12 +149,28 @@ double separatrix_threshold(const RunConfig& config) {
   return is_coverage(config.strategy) ? -1.0 : config.separatrix.gradient_threshold;
 }
 
+SolverStatistics sum(const SolverStatistics& a, const SolverStatistics& b) {
+  SolverStatistics s;
+  s.steps = a.steps + b.steps;
+  s.rhs_evaluations = a.rhs_evaluations + b.rhs_evaluations;
+  s.event_evaluations = a.event_evaluations + b.event_evaluations;
+  s.error_test_failures = a.error_test_failures + b.error_test_failures;
+  s.nonlinear_failures = a.nonlinear_failures + b.nonlinear_failures;
+  s.reinitialisations = a.reinitialisations + b.reinitialisations;
+  return s;
+}
+
 }  // namespace
 
 ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indices,
-                                 const std::vector<Vec2>& starts,
+                                 const std::vector<Vec2>& all_starts,
                                  const MappingUpdateObserver& observer) {
   detail::ExplorationLoop loop(config, indices, observer);
+  // Robots failing at t = 0 never sense (config.failures): the survivors' run.
+  std::vector<Vec2> starts = all_starts;
+  for (const std::size_t k : loop.apply_failures(0.0, starts)) {
+    starts.erase(starts.begin() + static_cast<std::ptrdiff_t>(k));
+  }
   const DynamicsKind dynamics = config.dynamics;
   // State layout: state_stride(dynamics) numbers per robot (ode_state.h).
   std::vector<double> x =
@@ -191,10 +208,12 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
                                                loop.escape_commands());
     };
     auto model = model_of_snapshot();
-    SegmentedSystem system(model->dimension());
-    system.use(model.get());
-    const std::unique_ptr<StepIntegrator> solver = make_integrator(config, system, t, x);
-    StepIntegrator& integrator = *solver;
+    // The system's dimension is the team's: a robot failure replaces system and integrator.
+    auto system = std::make_unique<SegmentedSystem>(model->dimension());
+    system->use(model.get());
+    std::unique_ptr<StepIntegrator> integrator = make_integrator(config, *system, t, x);
+    SolverStatistics retired;  // the counters of integrators replaced after failures
+    const auto statistics = [&] { return sum(retired, integrator->statistics()); };
     // The end of a segment at t_end with the state x: the mapping update at the robots'
     // positions, the seeded perturbation of the robots whose separatrix event fired, the
     // headings, the new snapshot and its model, and CVODE restarted with `initial_step`.
@@ -216,8 +235,28 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       if (dynamics == DynamicsKind::kUnicycle) loop.set_headings(state_headings(dynamics, x));
       loop.rebuild(t, p);
       model = model_of_snapshot();
-      system.use(model.get());
-      integrator.reinitialise(t, x, initial_step);
+      system->use(model.get());
+      integrator->reinitialise(t, x, initial_step);
+    };
+    // Robot failures due at t (config.failures): the failed robots' blocks leave the state,
+    // the survivors' partition is rebuilt, and a new integrator of the team's dimension
+    // starts at max_step.
+    const auto apply_failures = [&] {
+      const std::vector<std::size_t> removed =
+          loop.apply_failures(t, state_positions(dynamics, x));
+      if (removed.empty()) return;
+      const std::size_t stride = state_stride(dynamics);
+      for (const std::size_t k : removed) {
+        const auto at = x.begin() + static_cast<std::ptrdiff_t>(stride * k);
+        x.erase(at, at + static_cast<std::ptrdiff_t>(stride));
+      }
+      if (dynamics == DynamicsKind::kUnicycle) loop.set_headings(state_headings(dynamics, x));
+      loop.rebuild(t, state_positions(dynamics, x));
+      retired = statistics();
+      model = model_of_snapshot();
+      system = std::make_unique<SegmentedSystem>(model->dimension());
+      system->use(model.get());
+      integrator = make_integrator(config, *system, t, x);
     };
     const double min_step = config.solver.min_step;
     {
@@ -238,6 +277,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
     bool euler_mode = false;  // the last CVODE step fell below min_step
     double last_failure_t = -1.0;  // time of the last CVODE failure: a second one there ends the run
     while (true) {
+      apply_failures();
       if (loop.explored()) return finish(RunStatus::kExplored, "explored fraction reached the target");
       if (loop.stalled(t)) {
         if (const auto kicked = loop.stall_kick(t); !kicked.empty()) {
@@ -255,7 +295,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       if (euler_mode) {
         EulerStreak e = euler_streak(*model, loop, dynamics, t, x, min_step,
                                      config.solver.cvode.max_step, config.solver.mapping_spacing,
-                                     config.t_max);
+                                     std::min(config.t_max, loop.next_failure_time()));
         loop.trace().solver.euler_steps += e.steps;
         loop.trace().solver.euler_evaluations += e.evaluations;
         while (static_cast<double>(next_sample) * config.sample_spacing <= e.t) {
@@ -269,8 +309,8 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
         euler_mode = false;
         continue;
       }
-      const StepResult r = integrator.step(config.t_max);
-      stats = integrator.statistics();
+      const StepResult r = integrator->step(std::min(config.t_max, loop.next_failure_time()));
+      stats = statistics();
       if (r.status == StepStatus::kFailure) {
         // CVODE gave up on a step (a discontinuity of the law): redo the segment from the last
         // good state with the checked explicit steps (docs/time-integration.md).
@@ -278,11 +318,11 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
         last_failure_t = t;
         ++loop.trace().solver.cvode_failures;
         loop.trace().events.push_back({t, "cvode_failure", -1, r.message});
-        integrator.reinitialise(t, x, min_step);
+        integrator->reinitialise(t, x, min_step);
         euler_mode = true;
         continue;
       }
-      const double h_taken = integrator.last_step();
+      const double h_taken = integrator->last_step();
       const double t0 = t;
       const double t1 = r.t;
       {
@@ -290,13 +330,13 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
         // step's end, which may lie outside Q_ε (or across a wall corner): such a step is
         // discarded and the segment redone with the admissibility-checked explicit steps.
         const std::vector<Vec2> from = state_positions(dynamics, x);
-        const std::vector<Vec2> to = state_positions(dynamics, integrator.state());
+        const std::vector<Vec2> to = state_positions(dynamics, integrator->state());
         bool admissible = true;
         for (std::size_t i = 0; i < from.size() && admissible; ++i) {
           admissible = loop.admissible(from[i], to[i]);
         }
         if (!admissible) {
-          integrator.reinitialise(t, x, min_step);
+          integrator->reinitialise(t, x, min_step);
           euler_mode = true;
           continue;
         }
@@ -304,7 +344,7 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
       // Samples inside the step, interpolated with the snapshot the step was taken with.
       while (static_cast<double>(next_sample) * config.sample_spacing <= t1) {
         const double ts = static_cast<double>(next_sample) * config.sample_spacing;
-        const std::vector<double> xs = integrator.interpolate(ts);
+        const std::vector<double> xs = integrator->interpolate(ts);
         loop.sample(ts, state_positions(dynamics, xs), state_headings(dynamics, xs));
         ++next_sample;
       }
@@ -315,9 +355,9 @@ ExplorationResult run_continuous(const RunConfig& config, const MapIndices& indi
           std::max(1, static_cast<int>(std::ceil(path / config.solver.mapping_spacing)));
       for (int k = 1; k < pieces; ++k) {
         const double tk = t0 + (t1 - t0) * k / pieces;
-        loop.sense(tk, state_positions(dynamics, integrator.interpolate(tk)));
+        loop.sense(tk, state_positions(dynamics, integrator->interpolate(tk)));
       }
-      x = integrator.state();
+      x = integrator->state();
       // The next segment starts at twice the step just taken (the error test shrinks it
       // where needed), which saves the rejections of a restart at max_step.
       euler_mode = h_taken < min_step;

@@ -2,6 +2,7 @@
 // orientation DisCoverage) and the fallback law p^{k+1} = p^k + v·u^k, ‖u^k‖ ≤ 1 (5.2.2),
 // one mapping update per iteration; time counted in iterations.
 #include <cmath>
+#include <cstddef>
 #include <optional>
 
 #include "exploration_loop.h"
@@ -16,6 +17,10 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
   const bool coverage = is_coverage(config.strategy);
   std::vector<Vec2> p = starts;
   double t = 0.0;
+  // Robots failing at t = 0 never sense (config.failures): the survivors' run.
+  for (const std::size_t k : loop.apply_failures(t, p)) {
+    p.erase(p.begin() + static_cast<std::ptrdiff_t>(k));
+  }
   long next_sample = 1;
   const auto take_samples = [&] {
     while (static_cast<double>(next_sample) * config.sample_spacing <= t) {
@@ -28,6 +33,12 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
     loop.rebuild(t, p);
     loop.sample(t, p);
     while (true) {
+      // Robot failures due by this iteration (config.failures): the team shrinks, and the
+      // survivors' partition is rebuilt at once.
+      if (const auto removed = loop.apply_failures(t, p); !removed.empty()) {
+        for (const std::size_t k : removed) p.erase(p.begin() + static_cast<std::ptrdiff_t>(k));
+        loop.rebuild(t, p);
+      }
       if (loop.explored()) break;
       if (loop.stalled(t)) {
         if (const auto kicked = loop.stall_kick(t); !kicked.empty()) {

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -30,7 +32,10 @@ ExplorationLoop::ExplorationLoop(const RunConfig& config, const MapIndices& indi
       strategy_(make_strategy(config.strategy, strategy_parameters(config))),
       control_(control_settings(config)),
       explored_(indices.map()),
-      rng_(config.seed) {
+      rng_(config.seed),
+      failures_(config.failures) {
+  std::stable_sort(failures_.begin(), failures_.end(),
+                   [](const RobotFailure& a, const RobotFailure& b) { return a.t < b.t; });
   if (config.separatrix.stall_escape == StallEscape::kNearestFrontier &&
       !is_coverage(config.strategy) && config.strategy != StrategyType::kMinDist) {
     escape_strategy_ = make_strategy(StrategyType::kMinDist, strategy_parameters(config));
@@ -69,7 +74,7 @@ bool ExplorationLoop::begin_escape(double t) {
   if (!any) return false;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     if (robots[i]) {
-      trace_.events.push_back({t, "stall_escape", static_cast<int>(i),
+      trace_.events.push_back({t, "stall_escape", static_cast<int>(robot_id(i)),
                                "follows the nearest frontier point (MinDist) until new area "
                                "is sensed"});
     }
@@ -98,6 +103,10 @@ void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
   // identical polygons are the slowest case of the overlay (a converged coverage run spent
   // 90 % of its time there). Sensed points along a path are then ≤ 1.01·mapping_spacing apart.
   const double skip = 0.01 * config_.solver.mapping_spacing;
+  if (team_.empty()) {  // the first call: the team is every robot
+    for (std::size_t i = 0; i < positions.size(); ++i) team_.push_back(i);
+    failed_at_.assign(positions.size(), std::nullopt);
+  }
   if (last_sensed_.size() != positions.size()) last_sensed_.assign(positions.size(), std::nullopt);
   // Without an observer the robots' polygons of this instant go in as one batch
   // (ExploredSet::add_all: the same set, each tile's frontier recomputed once).
@@ -109,13 +118,13 @@ void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
                                                                    config_.sagitta);
     last_sensed_[i] = p;
     ++trace_.solver.mapping_updates;
-    if (config_.record_mapping_log) pending_sensed_.push_back({i, p});
+    if (config_.record_mapping_log) pending_sensed_.push_back({robot_id(i), p});
     if (!observer_) {
       batch.push_back(std::move(sensed));
       continue;
     }
     explored_.add(sensed);
-    observer_(MappingUpdate{t, i, p, explored_});
+    observer_(MappingUpdate{t, robot_id(i), p, explored_});
   }
   if (!batch.empty()) explored_.add_all(batch);
 }
@@ -131,12 +140,13 @@ void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
   for (std::size_t i = 0; i < n; ++i) {
     const bool empty = snapshot_->share(i).empty();
     if (!first && empty != share_empty_[i]) {
-      trace_.events.push_back({t, empty ? "fallback" : "resume", static_cast<int>(i),
+      trace_.events.push_back({t, empty ? "fallback" : "resume", static_cast<int>(robot_id(i)),
                                empty ? "frontier share became empty"
                                      : "frontier share became non-empty"});
       if (empty) ++trace_.solver.fallback_switches;
     } else if (first && empty) {
-      trace_.events.push_back({t, "fallback", static_cast<int>(i), "no frontier share at start"});
+      trace_.events.push_back({t, "fallback", static_cast<int>(robot_id(i)),
+                               "no frontier share at start"});
     }
     share_empty_[i] = empty;
   }
@@ -243,9 +253,17 @@ void ExplorationLoop::sample(double t, const std::vector<Vec2>& positions,
   s.t = t;
   s.explored_fraction = fraction_;
   int unemployed = 0;
+  s.robots.resize(failed_at_.size());
+  for (std::size_t robot = 0; robot < failed_at_.size(); ++robot) {
+    if (!failed_at_[robot]) continue;
+    RobotSample& r = s.robots[robot];  // stands where it failed; no command, no share
+    r.position = *failed_at_[robot];
+    r.target = r.position;
+    r.failed = true;
+  }
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const Command c = command(view, i);
-    RobotSample r;
+    RobotSample& r = s.robots[robot_id(i)];
     r.position = positions[i];
     r.heading = physical ? unicycle_headings[i] : c.heading;
     r.mode = c.mode;
@@ -255,7 +273,6 @@ void ExplorationLoop::sample(double t, const std::vector<Vec2>& positions,
     r.frontier_length = c.frontier_length;
     s.H += c.objective.H;
     if (snapshot_->share(i).empty()) ++unemployed;
-    s.robots.push_back(r);
   }
   s.unemployment = explored() ? 0.0 : static_cast<double>(unemployed) / positions.size();
   trace_.samples.push_back(std::move(s));
@@ -280,12 +297,12 @@ Vec2 ExplorationLoop::perturb(double t, std::size_t i, Vec2 p, const char* kind,
   const double m = config_.separatrix.perturbation;
   const Vec2 q = perturbation_move([this](Vec2 from, Vec2 to) { return admissible(from, to); },
                                    p, Vec2{m * std::cos(a), m * std::sin(a)});
-  trace_.events.push_back({t, kind, static_cast<int>(i),
+  trace_.events.push_back({t, kind, static_cast<int>(robot_id(i)),
                            "perturbed by " + std::to_string(distance(p, q)) + " m" +
                                (note.empty() ? "" : "; " + note)});
   ++trace_.solver.separatrix_perturbations;
   ++check_perturbations_;
-  if (config_.record_mapping_log) pending_jumps_.push_back({i, p, q});
+  if (config_.record_mapping_log) pending_jumps_.push_back({robot_id(i), p, q});
   return q;
 }
 
@@ -308,7 +325,7 @@ std::optional<Vec2> ExplorationLoop::separatrix_event(double t, std::size_t i,
   const bool unstable =
       h.kind == CriticalPointClass::kMaximum || h.kind == CriticalPointClass::kSaddle;
   if (config_.separatrix.perturb == SeparatrixPerturb::kByClass && !unstable) {
-    trace_.events.push_back({t, "separatrix", static_cast<int>(i),
+    trace_.events.push_back({t, "separatrix", static_cast<int>(robot_id(i)),
                              std::string("not perturbed: ") + text + ", left to the law"});
     return std::nullopt;
   }
@@ -323,7 +340,62 @@ ExplorationResult ExplorationLoop::finish(double t, RunStatus status, std::strin
   trace_.status = status;
   trace_.status_message = std::move(message);
   trace_.final_time = t;
-  return ExplorationResult{std::move(trace_), std::move(explored_), positions};
+  return ExplorationResult{std::move(trace_), std::move(explored_), all_positions(positions)};
+}
+
+std::vector<Vec2> ExplorationLoop::all_positions(const std::vector<Vec2>& team_positions) const {
+  std::vector<Vec2> all(failed_at_.size());
+  for (std::size_t robot = 0; robot < all.size(); ++robot) {
+    if (failed_at_[robot]) all[robot] = *failed_at_[robot];
+  }
+  for (std::size_t k = 0; k < team_positions.size(); ++k) all.at(robot_id(k)) = team_positions[k];
+  return all;
+}
+
+double ExplorationLoop::next_failure_time() const {
+  return failures_applied_ < failures_.size() ? failures_[failures_applied_].t
+                                               : std::numeric_limits<double>::infinity();
+}
+
+std::vector<std::size_t> ExplorationLoop::apply_failures(double t,
+                                                         const std::vector<Vec2>& team_positions) {
+  if (team_.empty()) {  // before the first sensing: the team is every robot
+    for (std::size_t i = 0; i < team_positions.size(); ++i) team_.push_back(i);
+    failed_at_.assign(team_positions.size(), std::nullopt);
+  }
+  std::vector<std::size_t> removed;
+  for (; failures_applied_ < failures_.size() && failures_[failures_applied_].t <= t;
+       ++failures_applied_) {
+    const auto robot = static_cast<std::size_t>(failures_[failures_applied_].robot);
+    const auto k = static_cast<std::size_t>(
+        std::find(team_.begin(), team_.end(), robot) - team_.begin());
+    failed_at_.at(robot) = team_positions.at(k);
+    trace_.events.push_back({t, "failure", static_cast<int>(robot),
+                             "stops and leaves the partition (configured at t = " +
+                                 fraction_name(failures_[failures_applied_].t) + ")"});
+    removed.push_back(k);
+  }
+  std::sort(removed.begin(), removed.end(), std::greater<>());
+  // The team's per-robot state loses the failed robots' entries.
+  const auto erase_at = [&removed](auto& v) {
+    for (const std::size_t k : removed) {
+      if (k < v.size()) v.erase(v.begin() + static_cast<std::ptrdiff_t>(k));
+    }
+  };
+  erase_at(team_);
+  erase_at(headings_);
+  erase_at(share_empty_);
+  erase_at(last_sensed_);
+  erase_at(escape_.robots);
+  if (!removed.empty()) {
+    // A new partition is progress: the stall watch starts over at the new team.
+    check_positions_.clear();
+    stall_kicks_ = 0;
+    check_perturbations_ = 0;
+    check_t_ = t;
+    memo_.clear();
+  }
+  return removed;
 }
 
 }  // namespace dcv::detail

@@ -3,6 +3,7 @@
 // snapshot, mapping updates, fallback/resume switches, milestones, samples, the stall
 // criterion and the seeded separatrix perturbation (docs/time-integration.md).
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <random>
@@ -49,6 +50,25 @@ class ExplorationLoop {
               const std::vector<double>& unicycle_headings = {});
   /// The unicycle's δ_i become the loop's headings (before rebuild; rebuild then keeps them).
   void set_headings(std::vector<double> headings) { headings_ = std::move(headings); }
+
+  // Robot failures (config.failures; docs/run-config.md "Robot failures"). The runs work on
+  // the team: the robots still working, in the order of their indices. Every vector of
+  // positions, headings or state the loop is given or returns is the team's; the trace
+  // (samples, events, final positions) speaks of the configured robots' indices, failed
+  // robots standing where they failed.
+
+  /// The configured index of the team's k-th robot.
+  std::size_t robot_id(std::size_t k) const { return team_.at(k); }
+  /// The earliest failure not yet applied (+∞ if none): a continuous run stops a segment
+  /// there; a discrete one applies it at the first iteration k ≥ its time.
+  double next_failure_time() const;
+  /// Applies every failure due at time t (its time ≤ t): the robot leaves the team, stands
+  /// at its position of `team_positions`, and each failure is an event. Returns the team
+  /// indices removed, in descending order (erase them in this order from the caller's
+  /// vectors), empty if none was due. The caller then rebuilds at the new team's positions.
+  /// Called at t = 0 before the first sensing, failures at t = 0 leave the team before they
+  /// sense anything: the run is then the run of the survivors alone.
+  std::vector<std::size_t> apply_failures(double t, const std::vector<Vec2>& team_positions);
 
   bool explored() const { return fraction_ >= config_.target_fraction; }
   /// Stall criterion (docs/time-integration.md): frontier left, and since the last
@@ -141,6 +161,14 @@ class ExplorationLoop {
   int check_perturbations_ = 0;
   int stall_kicks_ = 0;  ///< stall_kick() calls since the last progress
   mutable CommandMemo memo_;
+  /// The team (configured indices, ascending); the failed robots' last positions; the
+  /// failures in time order and how many of them were applied.
+  std::vector<std::size_t> team_;
+  std::vector<std::optional<Vec2>> failed_at_;
+  std::vector<RobotFailure> failures_;
+  std::size_t failures_applied_ = 0;
+  /// The trace's robot list at these team positions: failed robots inserted.
+  std::vector<Vec2> all_positions(const std::vector<Vec2>& team_positions) const;
   /// What the next mapping-log entry records (config.record_mapping_log).
   std::vector<MappingLogSensing> pending_sensed_;
   std::vector<MappingLogJump> pending_jumps_;

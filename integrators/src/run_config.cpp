@@ -108,6 +108,20 @@ class FieldLimitsCheck {
               std::string(f.key) + "[" + std::to_string(i) + "]", "coordinates must be finite");
     }
   }
+  void failures(const FieldSpec& f, const std::vector<RobotFailure>& v) const {
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const std::string at = std::string(f.key) + "[" + std::to_string(k) + "]";
+      require(v[k].robot >= 0, where_, at + ".robot", "must be a robot index >= 0");
+      check_upper_limit({(at + ".t").c_str(), "", f.max}, v[k].t, where_);
+      require(std::isfinite(v[k].t) && v[k].t >= 0.0, where_, at + ".t",
+              "must be a finite time >= 0");
+      for (std::size_t j = 0; j < k; ++j) {
+        require(v[j].robot != v[k].robot, where_, at + ".robot",
+                "robot " + std::to_string(v[k].robot) + " already fails in " +
+                    std::string(f.key) + "[" + std::to_string(j) + "]");
+      }
+    }
+  }
   void text(const FieldSpec&, const std::string&) const {}
   template <class E>
   void choice(const FieldSpec&, E, NameTable<E>) const {}
@@ -202,6 +216,21 @@ void validate(const RunConfig& c, const std::string& where) {
           std::string(to_string(c.dynamics)) +
               " has state of its own and runs in continuous time only (time: continuous)");
   require(c.sagitta < c.sensing_range, where, "sagitta", "must be smaller than sensing_range");
+  // The mapping log's replay (docs/analysis.md) rebuilds every snapshot from all N robots.
+  require(c.failures.empty() || !c.record_mapping_log, where, "record_mapping_log",
+          "is not supported with failures, nor is run --analyse (the analysis replays the "
+          "snapshots of all N robots)");
+  if (c.robots && !c.failures.empty()) {
+    for (std::size_t k = 0; k < c.failures.size(); ++k) {
+      require(c.failures[k].robot < *c.robots, where,
+              "failures[" + std::to_string(k) + "].robot",
+              "robot " + std::to_string(c.failures[k].robot) + " does not exist (robots = " +
+                  std::to_string(*c.robots) + ", numbered from 0)");
+    }
+    require(c.failures.size() < static_cast<std::size_t>(*c.robots), where, "failures",
+            "all " + std::to_string(*c.robots) +
+                " robots would fail: at least one must survive to finish the run");
+  }
   require(c.solver.min_step <= c.solver.cvode.max_step, where, "solver.min_step",
           "must not exceed solver.max_step");
   check_limits_between_fields(c, where);

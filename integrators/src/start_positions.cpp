@@ -43,11 +43,29 @@ std::vector<Vec2> random_starts(const MapIndices& indices, int robots, double ep
   return starts;
 }
 
+void check_failures(const RunConfig& config, std::size_t robots, const std::string& where) {
+  for (std::size_t k = 0; k < config.failures.size(); ++k) {
+    const int robot = config.failures[k].robot;
+    if (robot < 0 || static_cast<std::size_t>(robot) >= robots) {
+      throw InputError(where, "failures[" + std::to_string(k) + "].robot",
+                       "robot " + std::to_string(robot) + " does not exist (the run has " +
+                           std::to_string(robots) + " robots, numbered from 0)");
+    }
+  }
+  if (!config.failures.empty() && config.failures.size() >= robots) {
+    throw InputError(where, "failures",
+                     "all " + std::to_string(robots) +
+                         " robots would fail: at least one must survive to finish the run");
+  }
+}
+
 std::vector<Vec2> start_positions(const RunConfig& config, const MapIndices& indices,
                                   const std::string& where) {
   std::vector<Vec2> starts;
   if (config.robots && config.start.empty()) {
-    return random_starts(indices, *config.robots, config.epsilon, config.seed);
+    starts = random_starts(indices, *config.robots, config.epsilon, config.seed);
+    check_failures(config, starts.size(), where);
+    return starts;
   }
   starts = !config.start.empty() ? config.start : indices.map().start;
   if (starts.empty()) {
@@ -62,6 +80,7 @@ std::vector<Vec2> start_positions(const RunConfig& config, const MapIndices& ind
                            std::to_string(config.epsilon) + " m from every wall)");
     }
   }
+  check_failures(config, starts.size(), where);
   return starts;
 }
 

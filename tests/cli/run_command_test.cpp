@@ -187,5 +187,27 @@ TEST(CliRun, BadFlagValuesAreExitTwoNamingTheFlag) {
             std::string::npos) << l.err;
 }
 
+TEST(CliRun, FailureFlagStopsTheRobotAndMarksTheTrace) {
+  const auto dir = scratch("failure");
+  const std::string trace = (dir / "trace.json").string();
+  const CliResult r = run_cli(kShortRun + "--robots 2 --failure 1@3 --out " + trace);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(trace));
+  EXPECT_EQ(j["config"]["failures"].dump(), R"([{"robot":1,"t":3.0}])");
+  for (const auto& s : j["samples"]) {
+    // The sample at t = 3 is the iterate the failure stops at: still working.
+    const std::string mode = s["t"].get<double>() <= 3 ? "explore" : "failed";
+    EXPECT_EQ(s["robots"][1]["mode"], mode) << s["t"];
+  }
+  const CliResult bad = run_cli(kShortRun + "--robots 2 --failure 1:3");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--failure[0]: must be ROBOT@T"), std::string::npos) << bad.err;
+  const CliResult analysed = run_cli(kShortRun + "--robots 2 --failure 1@3 --analyse");
+  EXPECT_EQ(analysed.exit_code, 2);
+  EXPECT_NE(analysed.err.find("record_mapping_log: is not supported with failures"),
+            std::string::npos)
+      << analysed.err;
+}
+
 }  // namespace
 }  // namespace dcv::test

@@ -184,5 +184,32 @@ TEST(RunConfigJson, GroupsMustBeObjectsAndChoicesListTheirNames) {
             "run.json: quadrature.max_evaluations: must be an integer >= 1000");
 }
 
+TEST(RunConfigJson, FailuresReadWriteAndTheirFaultsAreNamed) {
+  const RunConfig c = parse(R"({"map": "m.json", "robots": 3,
+      "failures": [{"robot": 2, "t": 40.5}, {"robot": 0, "t": 0}]})");
+  ASSERT_EQ(c.failures.size(), 2u);
+  EXPECT_EQ(c.failures[0].robot, 2);
+  EXPECT_EQ(c.failures[0].t, 40.5);
+  const nlohmann::ordered_json once = config_to_json(c);
+  EXPECT_EQ(once["failures"].dump(), R"([{"robot":2,"t":40.5},{"robot":0,"t":0.0}])");
+  // No failures: no key (the traces of runs without failures keep their bytes).
+  EXPECT_FALSE(config_to_json(parse(R"({"map": "m.json"})")).contains("failures"));
+  EXPECT_EQ(error_of(R"({"failures": {"robot": 0, "t": 1}})"),
+            R"(run.json: failures: must be an array of {"robot": index, "t": time})");
+  EXPECT_EQ(error_of(R"({"failures": [{"robot": 0}]})"), "run.json: failures[0].t: is required");
+  EXPECT_EQ(error_of(R"({"failures": [{"robot": 0, "t": 1, "why": 2}]})"),
+            "run.json: failures[0].why: unknown key");
+  EXPECT_EQ(error_of(R"({"failures": [{"robot": 0.5, "t": 1}]})"),
+            "run.json: failures[0].robot: must be an integer");
+  EXPECT_EQ(error_of(R"({"map": "m.json", "robots": 2, "failures": [{"robot": 2, "t": 1}]})", true),
+            "run.json: failures[0].robot: robot 2 does not exist (robots = 2, numbered from 0)");
+  EXPECT_EQ(error_of(R"({"map": "m.json", "failures": [{"robot": 1, "t": -3}]})", true),
+            "run.json: failures[0].t: must be a finite time >= 0");
+  EXPECT_EQ(error_of(R"({"map": "m.json", "robots": 2,
+      "failures": [{"robot": 1, "t": 3}, {"robot": 0, "t": 4}]})", true),
+            "run.json: failures: all 2 robots would fail: at least one must survive to finish "
+            "the run");
+}
+
 }  // namespace
 }  // namespace dcv::cli

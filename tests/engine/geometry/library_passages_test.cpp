@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
+#include <vector>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -43,7 +46,8 @@ TEST(PassagesLibraryFile, EveryLibraryMapIsCovered) {
   // Adding a map to maps/library/ must come with its known answer below.
   const std::set<std::string> known = {"convex_15x10",       "epuck_lab_1x1",
                                        "four_rooms_15x10",   "narrow_passage_0.6",
-                                       "one_obstacle_10x6",  "passage_1.2"};
+                                       "one_obstacle_10x6",  "passage_1.2",
+                                       "obstacle_field_15x10"};
   std::set<std::string> found;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::filesystem::path(DCV_SOURCE_DIR) / "maps" / "library")) {
@@ -108,6 +112,46 @@ TEST(PassagesLibraryFile, EpuckLab) {
   EXPECT_EQ(count_contraction_components(map, pocket + 1e-6), 1);
   EXPECT_EQ(count_contraction_components(map, 0.3 - 1e-6), 1);
   EXPECT_EQ(count_contraction_components(map, 0.3 + 1e-6), 0);
+}
+
+/// Distance between two rings (closed polylines), by brute force over their edges.
+double ring_gap(const Ring& a, const Ring& b) {
+  const auto point_segment = [](Vec2 p, Vec2 s, Vec2 e) {
+    const Vec2 d = e - s;
+    const double t = std::clamp(dot(p - s, d) / dot(d, d), 0.0, 1.0);
+    return distance(p, s + t * d);
+  };
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec2 a0 = a[i], a1 = a[(i + 1) % a.size()];
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      const Vec2 b0 = b[j], b1 = b[(j + 1) % b.size()];
+      best = std::min({best, point_segment(a0, b0, b1), point_segment(a1, b0, b1),
+                       point_segment(b0, a0, a1), point_segment(b1, a0, a1)});
+    }
+  }
+  return best;
+}
+
+// The generated obstacle field (scripts/make_obstacle_field.py): no closed form, but the
+// narrowest passage where Q_δ splits is a gap between two of its 13 rings (no three
+// obstacles close in on one point here), at least the smallest gap, and 2δ_max ≥ it.
+TEST(PassagesLibraryFile, ObstacleField) {
+  const PolygonMap map = load_map(library_file("obstacle_field_15x10"));
+  const PassageAnalysis p = timed_analysis(map, "obstacle_field_15x10");
+  ASSERT_TRUE(p.delta_split.has_value());
+  std::vector<Ring> rings{map.boundary};
+  rings.insert(rings.end(), map.obstacles.begin(), map.obstacles.end());
+  std::vector<double> gaps;
+  for (std::size_t a = 0; a < rings.size(); ++a) {
+    for (std::size_t b = a + 1; b < rings.size(); ++b) gaps.push_back(ring_gap(rings[a], rings[b]));
+  }
+  const double narrowest = *p.narrowest_passage();
+  EXPECT_GE(narrowest, *std::min_element(gaps.begin(), gaps.end()) - kExact);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const double g : gaps) nearest = std::min(nearest, std::abs(g - narrowest));
+  EXPECT_LT(nearest, 1e-6) << "narrowest passage " << narrowest << " is no gap between rings";
+  EXPECT_GE(2.0 * p.delta_max, narrowest);
 }
 
 }  // namespace

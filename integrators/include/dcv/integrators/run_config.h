@@ -75,6 +75,15 @@ struct SeparatrixConfig {
   SeparatrixPerturb perturb = SeparatrixPerturb::kAlways;
 };
 
+/// A robot that fails at time t (docs/run-config.md, "Robot failures"): from t on it stands
+/// still, senses nothing and drops out of the partition (the others' geodesic Voronoi cells
+/// take its place); what it explored stays explored. In discrete time the failure takes
+/// effect at the first iteration k ≥ t.
+struct RobotFailure {
+  int robot = 0;     ///< index into the run's starts
+  double t = 0.0;    ///< s (or iterations), ≥ 0
+};
+
 struct RunConfig {
   std::string map;                      ///< path of the map file
   StrategyType strategy = StrategyType::kCentroidal;  ///< any but kFallback
@@ -86,6 +95,9 @@ struct RunConfig {
   std::optional<int> robots;            ///< N; with no `start`, random starts uniform in Q_ε
   std::vector<Vec2> start;              ///< explicit start positions (else the map's, else random)
   std::uint64_t seed = 1;
+  /// Robots that fail during the run (chapter 1's robustness claim): at most N − 1, each
+  /// robot at most once.
+  std::vector<RobotFailure> failures;
 
   double sensing_range = 2.0;           ///< r, m (section 5.3)
   double integration_range = 0.5;       ///< r̄, m

@@ -13,6 +13,7 @@
 ///   number(spec, double&)              integer(spec, int&)
 ///   robot_count(spec, std::optional<int>&)   points(spec, std::vector<Vec2>&)
 ///   seed(spec, std::uint64_t&)       boolean(spec, bool&)
+///   failures(spec, std::vector<RobotFailure>&)
 
 #include <cstdint>
 #include <optional>
@@ -108,6 +109,9 @@ void visit_fields(Config& c, Visitor& v) {
   v.robot_count({"robots", "Number of robots N (random starts in Q_ε)", kMaxRobots}, c.robots);
   v.points({"start", "Start position x,y (repeatable)"}, c.start);
   v.seed({"seed", "Seed of random starts and perturbations"}, c.seed);
+  v.failures({"failures", "Robot failure ROBOT@T: robot ROBOT stops at time T (repeatable)",
+              kTime},
+             c.failures);
   v.number({"sensing_range", "Sensing range r [m]", kLength, kPositive}, c.sensing_range);
   v.number({"integration_range", "Integration range r̄ [m]", kLength, kPositive},
            c.integration_range);

@@ -21,8 +21,13 @@ bool in_q_epsilon(const MapIndices& indices, Vec2 p, double epsilon);
 std::vector<Vec2> random_starts(const MapIndices& indices, int robots, double epsilon,
                                 std::uint64_t seed);
 
+/// Every config.failures[k].robot names one of `robots` robots, and at least one survives.
+/// \throws InputError(where, "failures[k].robot" or "failures", …) otherwise (validate()
+/// checks what needs no N: t ≥ 0, no robot twice).
+void check_failures(const RunConfig& config, std::size_t robots, const std::string& where);
+
 /// The starts of a run: random (config.robots set, no config.start), else config.start,
-/// else the map's start points. \throws InputError(where, "start[i]", …) for a start
+/// else the map's start points; check_failures() for their number. \throws InputError(where, "start[i]", …) for a start
 /// outside Q_ε, or "start" when the map has none and no robots/start are configured.
 std::vector<Vec2> start_positions(const RunConfig& config, const MapIndices& indices,
                                   const std::string& where);

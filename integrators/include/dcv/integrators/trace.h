@@ -36,6 +36,9 @@ struct RobotSample {
   double gradient_norm = 0.0;    ///< ‖∂H_i/∂p_i‖
   double H = 0.0;                ///< robot i's share of the objective
   double frontier_length = 0.0;  ///< |s̃_i|, m
+  /// The robot has failed (config.failures): it stands at `position`, outside the team;
+  /// written as mode "failed".
+  bool failed = false;
 };
 
 struct TraceSample {
