@@ -45,6 +45,7 @@ add_library(dcv_engine
   src/strategies/centroidal.cpp
   src/strategies/corner_heading.cpp
   src/strategies/min_dist.cpp
+  src/strategies/frontier_cells.cpp
   src/strategies/coverage.cpp
   src/strategies/orientation.cpp
   src/strategies/control_law.cpp

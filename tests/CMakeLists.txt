@@ -61,6 +61,7 @@ dcv_add_test_suite(dcv_engine_tests LABEL unit TIMEOUT 120
     engine/geometry/contraction_test.cpp
     engine/geometry/library_passages_test.cpp
     engine/strategies/strategy_test.cpp
+    engine/strategies/frontier_cells_test.cpp
     engine/strategies/critical_point_test.cpp
   LIBS dcv::engine PkgConfig::POLYCLIPPING Boost::headers)
 

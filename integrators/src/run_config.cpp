@@ -163,6 +163,7 @@ StrategyParameters strategy_parameters(const RunConfig& c) {
   p.theta = c.theta;
   p.density = c.density;
   p.heading_search = c.heading_search;
+  p.frontier_cell = c.frontier_cell;
   return p;
 }
 

@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "strategies/corner_heading.h"
 #include "dcv/engine/strategies/centroidal.h"
+#include "dcv/engine/strategies/frontier_cells.h"
 
 namespace dcv {
 
@@ -17,11 +20,40 @@ MinDistStrategy::MinDistStrategy(StrategyParameters parameters)
   validate(parameters_);
 }
 
+namespace {
+
+/// The geodesically nearest of `cells` from p (ties: the first in the order of `cells`) and
+/// the first point of its path; distance +∞ if no path reaches one. The cells are tried by
+/// increasing Euclidean distance, a lower bound of d_g, until it exceeds the best found.
+struct NearestCell {
+  Vec2 cell{};
+  GeodesicSource::Start start{std::numeric_limits<double>::infinity(), {}};
+};
+NearestCell nearest_cell(const GeodesicMap& map, Vec2 p, const std::vector<Vec2>& cells) {
+  std::vector<std::size_t> order(cells.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::vector<double> euclid(cells.size());
+  for (std::size_t k = 0; k < cells.size(); ++k) euclid[k] = distance(p, cells[k]);
+  std::stable_sort(order.begin(), order.end(),
+                   [&euclid](std::size_t a, std::size_t b) { return euclid[a] < euclid[b]; });
+  const GeodesicSource source(map, p);
+  NearestCell best;
+  for (const std::size_t k : order) {
+    if (euclid[k] >= best.start.length) break;
+    const GeodesicSource::Start s = source.path_start(cells[k]);
+    if (s.length < best.start.length) best = {cells[k], s};
+  }
+  return best;
+}
+
+}  // namespace
+
 Command MinDistStrategy::do_command(const WorldView& view, std::size_t i) const {
   const WorldSnapshot& snapshot = view.snapshot();
   const FrontierShare& share = snapshot.share(i);
   if (share.empty()) return fallback_command(view, i, parameters_);
   const Vec2 p = view.position(i);
+  if (parameters_.frontier_cell > 0.0) return grid_command(view, i);
   const SegmentDistance nearest = snapshot.share_field(i).query(p);
   // A share no path reaches: the fallback law (has_reachable_share).
   if (!std::isfinite(nearest.distance)) return fallback_command(view, i, parameters_);
@@ -57,6 +89,38 @@ Command MinDistStrategy::do_command(const WorldView& view, std::size_t i) const 
     }
     c.velocity_direction = e;
     c.step = nearest.distance * e;
+    c.objective.gradient = -1.0 * e;
+    c.objective.gradient_norm = 1.0;
+    c.heading = std::atan2(e.y, e.x);
+  }
+  return c;
+}
+
+Command MinDistStrategy::grid_command(const WorldView& view, std::size_t i) const {
+  const WorldSnapshot& snapshot = view.snapshot();
+  const FrontierShare& share = snapshot.share(i);
+  const Vec2 p = view.position(i);
+  const NearestCell nearest = nearest_cell(snapshot.indices().geodesic(), p,
+                                           frontier_cells(share, parameters_.frontier_cell));
+  if (!std::isfinite(nearest.start.length)) return fallback_command(view, i, parameters_);
+  Command c;
+  c.mode = RobotMode::kExplore;
+  c.frontier_length = share.length;
+  c.heading = view.heading(i);
+  c.target = nearest.cell;
+  c.objective.H = nearest.start.length;
+  const Vec2 leg = nearest.start.first - p;
+  const double len = norm(leg);
+  if (len > 0 && nearest.start.length > 0) {
+    Vec2 e = (1.0 / len) * leg;
+    if (parameters_.epsilon > 0.0 && nearest.start.first != nearest.cell) {
+      // As for the exact frontier: pass a reflex vertex of the path at distance ε.
+      const Vec2 w = nearest.start.first;
+      e = leg_past_corner(p, w, pass_side(p, w, nearest.cell, snapshot.indices().corners()),
+                          parameters_.epsilon);
+    }
+    c.velocity_direction = e;
+    c.step = nearest.start.length * e;
     c.objective.gradient = -1.0 * e;
     c.objective.gradient_norm = 1.0;
     c.heading = std::atan2(e.y, e.x);

@@ -30,6 +30,8 @@ void validate(const StrategyParameters& s) {
   require(std::isfinite(s.orientation_node_spacing) && s.orientation_node_spacing > 0,
           "orientation_node_spacing", "must be finite and > 0");
   require(s.quadrature.max_evaluations > 0, "quadrature.max_evaluations", "must be > 0");
+  require(std::isfinite(s.frontier_cell) && s.frontier_cell >= 0, "frontier_cell",
+          "must be finite and >= 0");
 }
 
 Command Strategy::command(const WorldView& view, std::size_t i) const {

@@ -108,6 +108,9 @@ struct RunConfig {
   double gain = 1.0;                    ///< k in u = −k ∂H/∂p
   double max_speed = 0.2;               ///< u_max of the saturation (3.13), m/s
   double sagitta = 1e-3;                ///< chord tolerance of sensing arcs, m
+  /// MinDist's frontier as grid cells of this size (m; the thesis's simulator: 0.2), or 0
+  /// for the exact frontier (results/chapter5/README.md, "MinDist on a grid").
+  double frontier_cell = 0.0;
 
   double t_max = 2000.0;                ///< s (or iterations)
   double target_fraction = 1.0 - 1e-6;  ///< explored when |S|/|Q| ≥ this

@@ -124,6 +124,9 @@ void visit_fields(Config& c, Visitor& v) {
   v.number({"max_speed", "u_max of the saturation (3.13) [m/s]", kSpeed, kPositive},
            c.max_speed);
   v.number({"sagitta", "Chord tolerance of sensing arcs [m]", kLength, kPositive}, c.sagitta);
+  v.number({"frontier_cell", "MinDist: frontier as grid cells of this size, 0 exact [m]", kLength,
+            kNonNegative},
+           c.frontier_cell);
   v.number({"t_max", "End time [s or iterations]", kTime, kPositive}, c.t_max);
   v.number({"target_fraction", "Explored when |S|/|Q| reaches this", kTolerance, kPositive},
            c.target_fraction);

@@ -14,12 +14,17 @@ namespace dcv {
 /// target = q*, velocity_direction = e(p, q*) = (w − p)/|w − p|, step = d_g(p, q*)·e(p, q*)
 /// = T_p(q*) − p (Def. 4.1), H = d_g(p, q*), gradient = ∂d_g/∂p = −e (norm 1; 0 at q*).
 /// Empty share → fallback (section 5.2.2).
+/// With parameters.frontier_cell = h > 0 the frontier is the grid simulator's
+/// (frontier_cells.h): q* is the geodesically nearest of the share's frontier cells, one
+/// point per cell of size h, and the path starts from GeodesicSource.
 class MinDistStrategy final : public Strategy {
  public:
   explicit MinDistStrategy(StrategyParameters parameters);
 
  private:
   Command do_command(const WorldView& view, std::size_t i) const override;
+  /// The command toward the nearest frontier cell (parameters_.frontier_cell > 0).
+  Command grid_command(const WorldView& view, std::size_t i) const;
   std::string do_name() const override { return "mindist"; }
   StrategyParameters parameters_;
 };

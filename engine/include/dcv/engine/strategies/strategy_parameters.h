@@ -64,6 +64,9 @@ struct StrategyParameters {
   double voronoi_angular_step = 0.02;
   /// Longest piece (m) of the fixed Gauss–Legendre rule over s̃_i used to search δ*.
   double orientation_node_spacing = 0.05;
+  /// MinDist only: the frontier as a set of grid cells of this size (m), as in the thesis's
+  /// 0.2 m grid simulator (frontier_cells.h); 0: the exact frontier.
+  double frontier_cell = 0.0;
   /// A-priori density φ(q) of the orientation objective (Remark 4.15); null: φ ≡ 1.
   std::shared_ptr<const Density> prior_density;
   /// Density of the coverage objectives (section 3.1); null: φ ≡ 1.

@@ -1,0 +1,99 @@
+// The frontier as grid cells (frontier_cells.h) and MinDist on it (MinDistStrategy with
+// frontier_cell > 0): known cell points, every point on the frontier near its cell's centre,
+// and the nearest cell by brute force.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "dcv/engine/strategies/frontier_cells.h"
+#include "dcv/engine/strategies/strategy_factory.h"
+#include "dcv/engine/strategies/world_snapshot.h"
+#include "support/library_maps.h"
+
+namespace dcv {
+namespace {
+
+FrontierShare share_of(std::vector<Polyline> pieces) {
+  FrontierShare s;
+  for (const Polyline& p : pieces) {
+    for (std::size_t k = 0; k + 1 < p.size(); ++k) s.length += distance(p[k], p[k + 1]);
+  }
+  s.pieces = std::move(pieces);
+  return s;
+}
+
+TEST(FrontierCells, AHorizontalSegmentGivesTheCentresOfTheCellsItCrosses) {
+  const std::vector<Vec2> cells = frontier_cells(share_of({{{0.05, 0.1}, {0.55, 0.1}}}), 0.2);
+  ASSERT_EQ(cells.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(cells[k].x, 0.1 + 0.2 * static_cast<double>(k), 1e-12);
+    EXPECT_EQ(cells[k].y, 0.1);
+  }
+}
+
+TEST(FrontierCells, APieceOffTheCentreGivesItsPointNearestToTheCentre) {
+  // Inside cell (0, 0) of size 0.2 (centre (0.1, 0.1)): the end (0.05, 0.02) is nearest.
+  const std::vector<Vec2> one = frontier_cells(share_of({{{0.01, 0.01}, {0.05, 0.02}}}), 0.2);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_NEAR(one[0].x, 0.05, 1e-12);
+  EXPECT_NEAR(one[0].y, 0.02, 1e-12);
+  // Two pieces in one cell: one point, the nearer of the two to the centre.
+  const std::vector<Vec2> two =
+      frontier_cells(share_of({{{0.01, 0.01}, {0.05, 0.02}}, {{0.0, 0.12}, {0.19, 0.12}}}), 0.2);
+  ASSERT_EQ(two.size(), 1u);
+  EXPECT_NEAR(two[0].x, 0.1, 1e-12);
+  EXPECT_NEAR(two[0].y, 0.12, 1e-12);
+}
+
+TEST(FrontierCells, EveryPointLiesOnTheFrontierWithinHalfADiagonalOfItsCentre) {
+  // A 64-gon of radius 2 about (5.03, 3.01): every cell point is on a chord, in its cell.
+  Polyline circle;
+  for (int k = 0; k <= 64; ++k) {
+    const double a = 2 * std::acos(-1.0) * k / 64;
+    circle.push_back({5.03 + 2 * std::cos(a), 3.01 + 2 * std::sin(a)});
+  }
+  const double h = 0.2;
+  const std::vector<Vec2> cells = frontier_cells(share_of({circle}), h);
+  // A closed curve of length ≈ 4π crosses between L/h and L·√2/h cells.
+  EXPECT_GE(cells.size(), static_cast<std::size_t>(4 * std::acos(-1.0) / h));
+  EXPECT_LE(cells.size(), static_cast<std::size_t>(4 * std::acos(-1.0) * std::sqrt(2.0) / h) + 8);
+  for (const Vec2 q : cells) {
+    double on = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k + 1 < circle.size(); ++k) {
+      on = std::min(on, point_segment_distance(q, circle[k], circle[k + 1]));
+    }
+    EXPECT_LT(on, 1e-12);
+    const Vec2 centre{(std::floor(q.x / h) + 0.5) * h, (std::floor(q.y / h) + 0.5) * h};
+    EXPECT_LE(distance(q, centre), h * std::sqrt(0.5) + 1e-12);
+  }
+}
+
+TEST(FrontierCells, GridMinDistGoesToTheNearestCellNotTheNearestPoint) {
+  const MapIndices indices(test::library_map("convex_15x10"));
+  // The frontier x = 7.03 for y ∈ [0.5, 9.5]; robot at (5, 3.05). Exact MinDist targets
+  // (7.03, 3.05); on 0.2 m cells the cell points are the projections (7.03, 0.1 + 0.2k) of
+  // the centres, and the nearest is (7.03, 3.1).
+  const Vec2 p{5, 3.05};
+  const WorldSnapshot snap(indices, {{{7.03, 0.5}, {7.03, 9.5}}},
+                           [](Vec2 q) { return q.x <= 7.03; }, {p});
+  const WorldView view(snap, {p});
+  StrategyParameters params;
+  const Command exact = make_strategy(StrategyType::kMinDist, params)->command(view, 0);
+  EXPECT_NEAR(exact.target.y, 3.05, 1e-12);
+  params.frontier_cell = 0.2;
+  const Command grid = make_strategy(StrategyType::kMinDist, params)->command(view, 0);
+  const std::vector<Vec2> cells = frontier_cells(snap.share(0), 0.2);
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vec2 q : cells) best = std::min(best, distance(p, q));
+  EXPECT_NEAR(grid.objective.H, best, 1e-12);  // convex: d_g is the Euclidean distance
+  EXPECT_NEAR(grid.target.x, 7.03, 1e-12);
+  EXPECT_NEAR(grid.target.y, 3.1, 1e-12);
+  EXPECT_NEAR(norm(grid.velocity_direction), 1.0, 1e-12);
+  EXPECT_NEAR(grid.velocity_direction.y * (grid.target.x - p.x),
+              grid.velocity_direction.x * (grid.target.y - p.y), 1e-12);
+}
+
+}  // namespace
+}  // namespace dcv
