@@ -5,7 +5,9 @@
 #   v = 0.2 m per iteration, random starts; MinDist, centroidal and orientation DisCoverage;
 #   discrete time, 1000 runs per strategy and map (results/chapter5/batch_discrete.json), and
 #   continuous time, 200 runs per cell (batch_continuous.json); and 10 traced discrete runs
-#   per cell for the direction reversals (batch_traced_discrete.json).
+#   per cell for the direction reversals (batch_traced_discrete.json); and MinDist on the
+#   grid frontier of the thesis's simulator (frontier_cell 0.2, batch_grid_mindist_discrete.json,
+#   1000 runs per map, the same starts as the exact MinDist's).
 # Every batch runs as 5 shards into build/chapter5/ with --resume: a killed reproduction
 # continues where it stopped; shard K alone (--shards K) is a fifth of the runs of every cell,
 # the same replicates in each (k mod 5 = r mod 5), a valid smaller reproduction.
@@ -36,6 +38,17 @@ mkdir -p "$work" "$out"
 # The reversal experiment (README "Why four rooms differ"): 10 traced runs per cell.
 "$cli" batch "$out/batch_traced_discrete.json" --out "$work/traced.jsonl" --jobs "$jobs" --resume
 python3 scripts/chapter5_reversals.py "$work/traced.jsonl" > "$out/reversals_discrete.md"
+# MinDist on the grid frontier (README "MinDist on a grid"): 5 shards like the others.
+grid_parts=()
+for k in $shards; do
+  "$cli" batch "$out/batch_grid_mindist_discrete.json" --out "$work/grid_mindist.$k.jsonl" \
+      --shard "$k/5" --jobs "$jobs" --resume
+  grid_parts+=("$work/grid_mindist.$k.jsonl")
+done
+"$cli" batch merge "${grid_parts[@]}" --out "$work/grid_mindist.jsonl"
+"$cli" stats "$work/grid_mindist.jsonl" --json > "$out/stats_grid_mindist.json.tmp"
+mv "$out/stats_grid_mindist.json.tmp" "$out/stats_grid_mindist.json"
+"$cli" stats "$work/grid_mindist.jsonl" --svg-dir "$out/plots_grid_mindist" > "$out/stats_grid_mindist.md"
 for mode in $modes; do
   begin=$(date +%s)
   parts=()
@@ -51,5 +64,10 @@ for mode in $modes; do
   "$cli" stats "$work/$mode.jsonl" --svg-dir "$out/plots_$mode" > "$out/stats_$mode.md"
   python3 scripts/chapter5_tables.py "$out/stats$suffix.json" \
       --title "$mode time, shards $shards of 5" > "$out/tables_$mode.md"
+  if [ "$mode" = discrete ]; then
+    python3 scripts/chapter5_tables.py "$out/stats.json" --override "$out/stats_grid_mindist.json" \
+        --title "discrete time, MinDist on the 0.2 m grid frontier, shards $shards of 5" \
+        > "$out/tables_discrete_grid_mindist.md"
+  fi
   echo "reproduce_chapter5: $mode: $(wc -l < "$work/$mode.jsonl") runs, $(( $(date +%s) - begin )) s wall"
 done

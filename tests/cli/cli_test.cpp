@@ -36,7 +36,7 @@ TEST(Cli, VersionPrintsAndSucceeds) {
 TEST(CliValidate, EveryLibraryMapIsValid) {
   const CliResult r = run_cli("validate maps/library/*.json");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(count_lines(r.out), 6) << r.out;
+  EXPECT_EQ(count_lines(r.out), 7) << r.out;
   EXPECT_NE(r.out.find("four_rooms_15x10.json: ok: four_rooms_15x10, area 147.4400 m^2"),
             std::string::npos)
       << r.out;

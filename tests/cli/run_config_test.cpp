@@ -152,7 +152,9 @@ TEST(RunConfigJson, DocsListEveryKey) {
   ASSERT_TRUE(in);
   std::stringstream doc;
   doc << in.rdbuf();
-  const nlohmann::ordered_json j = config_to_json(RunConfig{});
+  RunConfig every;
+  every.failures = {{0, 1.0}};  // written only when non-empty
+  const nlohmann::ordered_json j = config_to_json(every);
   int keys = 0;
   for (const auto& [key, value] : j.items()) {
     if (value.is_object()) {
@@ -166,7 +168,7 @@ TEST(RunConfigJson, DocsListEveryKey) {
       EXPECT_NE(doc.str().find("`" + key + "`"), std::string::npos) << key;
     }
   }
-  EXPECT_EQ(keys, 41);  // run_config_fields.h: a new field needs its row in docs/run-config.md
+  EXPECT_EQ(keys, 43);  // run_config_fields.h: a new field needs its row in docs/run-config.md
 }
 
 TEST(RunConfigJson, GroupsMustBeObjectsAndChoicesListTheirNames) {

@@ -63,7 +63,6 @@ class FailureEachTimeMode : public ::testing::TestWithParam<TimeMode> {};
 TEST_P(FailureEachTimeMode, FailedRobotStopsAndTheOthersFinish) {
   const MapIndices indices(library_map("four_rooms_15x10"));
   RunConfig c = four_rooms(GetParam());
-  c.target_fraction = 0.9;
   c.failures = {{1, 20.0}};
   const ExplorationResult r = run_exploration(c, indices, start_positions(c, indices, "test"));
   EXPECT_EQ(r.trace.status, RunStatus::kExplored) << r.trace.status_message;
