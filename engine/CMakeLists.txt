@@ -46,6 +46,7 @@ add_library(dcv_engine
   src/strategies/corner_heading.cpp
   src/strategies/min_dist.cpp
   src/strategies/frontier_cells.cpp
+  src/strategies/grid_paths.cpp
   src/strategies/coverage.cpp
   src/strategies/orientation.cpp
   src/strategies/control_law.cpp

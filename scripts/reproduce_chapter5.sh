@@ -6,8 +6,10 @@
 #   discrete time, 1000 runs per strategy and map (results/chapter5/batch_discrete.json), and
 #   continuous time, 200 runs per cell (batch_continuous.json); and 10 traced discrete runs
 #   per cell for the direction reversals (batch_traced_discrete.json); and MinDist on the
-#   grid frontier of the thesis's simulator (frontier_cell 0.2, batch_grid_mindist_discrete.json,
-#   1000 runs per map, the same starts as the exact MinDist's).
+#   grid frontier of the thesis's simulator (frontier_cell 0.2; batch_grid_mindist_discrete.json
+#   and batch_grid_octile_mindist_discrete.json, 1000 runs per map each, the same starts as
+#   the exact MinDist's); and the fallback at full speed (batch_fallback_full_discrete.json,
+#   200 runs per cell).
 # Every batch runs as 5 shards into build/chapter5/ with --resume: a killed reproduction
 # continues where it stopped; shard K alone (--shards K) is a fifth of the runs of every cell,
 # the same replicates in each (k mod 5 = r mod 5), a valid smaller reproduction.
@@ -38,17 +40,26 @@ mkdir -p "$work" "$out"
 # The reversal experiment (README "Why four rooms differ"): 10 traced runs per cell.
 "$cli" batch "$out/batch_traced_discrete.json" --out "$work/traced.jsonl" --jobs "$jobs" --resume
 python3 scripts/chapter5_reversals.py "$work/traced.jsonl" > "$out/reversals_discrete.md"
-# MinDist on the grid frontier (README "MinDist on a grid"): 5 shards like the others.
-grid_parts=()
-for k in $shards; do
-  "$cli" batch "$out/batch_grid_mindist_discrete.json" --out "$work/grid_mindist.$k.jsonl" \
-      --shard "$k/5" --jobs "$jobs" --resume
-  grid_parts+=("$work/grid_mindist.$k.jsonl")
+# MinDist on the grid frontier (README "MinDist on a grid"): exact distances to the cells
+# (grid_mindist) and paths on the 8-connected grid (grid_octile_mindist), 5 shards each.
+for grid in grid_mindist grid_octile_mindist; do
+  grid_parts=()
+  for k in $shards; do
+    "$cli" batch "$out/batch_${grid}_discrete.json" --out "$work/$grid.$k.jsonl" \
+        --shard "$k/5" --jobs "$jobs" --resume
+    grid_parts+=("$work/$grid.$k.jsonl")
+  done
+  "$cli" batch merge "${grid_parts[@]}" --out "$work/$grid.jsonl"
+  "$cli" stats "$work/$grid.jsonl" --json > "$out/stats_$grid.json.tmp"
+  mv "$out/stats_$grid.json.tmp" "$out/stats_$grid.json"
+  "$cli" stats "$work/$grid.jsonl" --svg-dir "$out/plots_$grid" > "$out/stats_$grid.md"
 done
-"$cli" batch merge "${grid_parts[@]}" --out "$work/grid_mindist.jsonl"
-"$cli" stats "$work/grid_mindist.jsonl" --json > "$out/stats_grid_mindist.json.tmp"
-mv "$out/stats_grid_mindist.json.tmp" "$out/stats_grid_mindist.json"
-"$cli" stats "$work/grid_mindist.jsonl" --svg-dir "$out/plots_grid_mindist" > "$out/stats_grid_mindist.md"
+# The fallback law at full speed (README "The fallback's speed"): 200 runs per cell, the
+# starts of the first 200 replicates of the discrete batch.
+"$cli" batch "$out/batch_fallback_full_discrete.json" --out "$work/fallback_full.jsonl" \
+    --jobs "$jobs" --resume
+"$cli" stats "$work/fallback_full.jsonl" --json > "$out/stats_fallback_full.json.tmp"
+mv "$out/stats_fallback_full.json.tmp" "$out/stats_fallback_full.json"
 for mode in $modes; do
   begin=$(date +%s)
   parts=()
@@ -65,9 +76,20 @@ for mode in $modes; do
   python3 scripts/chapter5_tables.py "$out/stats$suffix.json" \
       --title "$mode time, shards $shards of 5" > "$out/tables_$mode.md"
   if [ "$mode" = discrete ]; then
-    python3 scripts/chapter5_tables.py "$out/stats.json" --override "$out/stats_grid_mindist.json" \
-        --title "discrete time, MinDist on the 0.2 m grid frontier, shards $shards of 5" \
-        > "$out/tables_discrete_grid_mindist.md"
+    for grid in grid_mindist grid_octile_mindist; do
+      python3 scripts/chapter5_tables.py "$out/stats.json" --override "$out/stats_$grid.json" \
+          --title "discrete time, $grid, shards $shards of 5" > "$out/tables_discrete_$grid.md"
+    done
+    {
+      python3 scripts/paired_difference.py "$work/discrete.jsonl" "$work/grid_mindist.jsonl" \
+          --b-strategy mindist --label-a "exact frontier" --label-b "0.2 m frontier cells, d_g"
+      echo
+      python3 scripts/paired_difference.py "$work/discrete.jsonl" "$work/grid_octile_mindist.jsonl" \
+          --b-strategy mindist --label-a "exact frontier" --label-b "0.2 m frontier cells, octile grid paths"
+      echo
+      python3 scripts/paired_difference.py "$work/discrete.jsonl" "$work/fallback_full.jsonl" \
+          --label-a "fallback saturated (5.2.2)" --label-b "fallback at full speed"
+    } > "$out/paired_discrete.md"
   fi
   echo "reproduce_chapter5: $mode: $(wc -l < "$work/$mode.jsonl") runs, $(( $(date +%s) - begin )) s wall"
 done

@@ -45,6 +45,14 @@ constexpr Names<IntegratorKind, 2> kIntegrators{{
     {IntegratorKind::kCvode, "cvode"},
     {IntegratorKind::kRungeKutta23, "rk23"},
 }};
+constexpr Names<GridMetric, 2> kGridMetrics{{
+    {GridMetric::kGeodesic, "geodesic"},
+    {GridMetric::kOctile, "octile"},
+}};
+constexpr Names<FallbackSpeed, 2> kFallbackSpeeds{{
+    {FallbackSpeed::kSaturated, "saturated"},
+    {FallbackSpeed::kFull, "full"},
+}};
 constexpr Names<StallEscape, 2> kStallEscapes{{
     {StallEscape::kNearestFrontier, "nearest-frontier"},
     {StallEscape::kNone, "none"},
@@ -142,6 +150,8 @@ NameTable<HeadingSearchMode> heading_search_names() { return kHeadingSearches; }
 NameTable<StallEscape> stall_escape_names() { return kStallEscapes; }
 NameTable<SeparatrixPerturb> separatrix_perturb_names() { return kSeparatrixPerturbs; }
 NameTable<IntegratorKind> integrator_names() { return kIntegrators; }
+NameTable<FallbackSpeed> fallback_speed_names() { return kFallbackSpeeds; }
+NameTable<GridMetric> grid_metric_names() { return kGridMetrics; }
 
 const char* to_string(StrategyType v) {
   return v == StrategyType::kFallback ? "fallback" : name_of(strategy_names(), v);
@@ -153,6 +163,8 @@ const char* to_string(HeadingSearchMode v) { return name_of(heading_search_names
 const char* to_string(StallEscape v) { return name_of(stall_escape_names(), v); }
 const char* to_string(SeparatrixPerturb v) { return name_of(separatrix_perturb_names(), v); }
 const char* to_string(IntegratorKind v) { return name_of(integrator_names(), v); }
+const char* to_string(FallbackSpeed v) { return name_of(fallback_speed_names(), v); }
+const char* to_string(GridMetric v) { return name_of(grid_metric_names(), v); }
 
 StrategyParameters strategy_parameters(const RunConfig& c) {
   StrategyParameters p;
@@ -164,6 +176,7 @@ StrategyParameters strategy_parameters(const RunConfig& c) {
   p.density = c.density;
   p.heading_search = c.heading_search;
   p.frontier_cell = c.frontier_cell;
+  p.grid_metric = c.grid_metric;
   return p;
 }
 

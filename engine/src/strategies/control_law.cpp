@@ -4,8 +4,12 @@
 #include <cmath>
 
 namespace dcv {
-Vec2 normalised_velocity(const Command& command, double speed) {
-  if (command.mode == RobotMode::kFallback) return speed * saturate(command.step, 1.0);
+Vec2 normalised_velocity(const Command& command, double speed, FallbackSpeed fallback) {
+  if (command.mode == RobotMode::kFallback) {
+    // Section 5.2.2: p^{k+1} = p^k + v·u^k, u^k = m − p^k with ‖u^k‖ ≤ 1 (kSaturated).
+    return fallback == FallbackSpeed::kSaturated ? speed * saturate(command.step, 1.0)
+                                                 : saturate(command.step, speed);
+  }
   return speed * command.velocity_direction;
 }
 

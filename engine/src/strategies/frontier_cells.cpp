@@ -9,7 +9,7 @@
 
 namespace dcv {
 
-std::vector<Vec2> frontier_cells(const FrontierShare& share, double cell) {
+std::vector<FrontierCell> frontier_cells(const FrontierShare& share, double cell) {
   struct Best {
     Vec2 point;
     double distance = std::numeric_limits<double>::infinity();
@@ -48,9 +48,9 @@ std::vector<Vec2> frontier_cells(const FrontierShare& share, double cell) {
       }
     }
   }
-  std::vector<Vec2> out;
+  std::vector<FrontierCell> out;
   out.reserve(cells.size());
-  for (const auto& [key, best] : cells) out.push_back(best.point);
+  for (const auto& [key, best] : cells) out.push_back({key.first, key.second, best.point});
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include "strategies/corner_heading.h"
 #include "dcv/engine/strategies/centroidal.h"
 #include "dcv/engine/strategies/frontier_cells.h"
+#include "dcv/engine/strategies/grid_paths.h"
 
 namespace dcv {
 
@@ -20,6 +21,17 @@ MinDistStrategy::MinDistStrategy(StrategyParameters parameters)
   validate(parameters_);
 }
 
+MinDistStrategy::~MinDistStrategy() = default;
+
+const GridPaths& MinDistStrategy::grid(const MapIndices& indices) const {
+  const std::lock_guard<std::mutex> lock(grid_mutex_);
+  if (!grid_ || grid_indices_ != &indices) {
+    grid_ = std::make_unique<GridPaths>(indices, parameters_.frontier_cell);
+    grid_indices_ = &indices;
+  }
+  return *grid_;
+}
+
 namespace {
 
 /// The geodesically nearest of `cells` from p (ties: the first in the order of `cells`) and
@@ -29,19 +41,19 @@ struct NearestCell {
   Vec2 cell{};
   GeodesicSource::Start start{std::numeric_limits<double>::infinity(), {}};
 };
-NearestCell nearest_cell(const GeodesicMap& map, Vec2 p, const std::vector<Vec2>& cells) {
+NearestCell nearest_cell(const GeodesicMap& map, Vec2 p, const std::vector<FrontierCell>& cells) {
   std::vector<std::size_t> order(cells.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::vector<double> euclid(cells.size());
-  for (std::size_t k = 0; k < cells.size(); ++k) euclid[k] = distance(p, cells[k]);
+  for (std::size_t k = 0; k < cells.size(); ++k) euclid[k] = distance(p, cells[k].point);
   std::stable_sort(order.begin(), order.end(),
                    [&euclid](std::size_t a, std::size_t b) { return euclid[a] < euclid[b]; });
   const GeodesicSource source(map, p);
   NearestCell best;
   for (const std::size_t k : order) {
     if (euclid[k] >= best.start.length) break;
-    const GeodesicSource::Start s = source.path_start(cells[k]);
-    if (s.length < best.start.length) best = {cells[k], s};
+    const GeodesicSource::Start s = source.path_start(cells[k].point);
+    if (s.length < best.start.length) best = {cells[k].point, s};
   }
   return best;
 }
@@ -100,8 +112,27 @@ Command MinDistStrategy::grid_command(const WorldView& view, std::size_t i) cons
   const WorldSnapshot& snapshot = view.snapshot();
   const FrontierShare& share = snapshot.share(i);
   const Vec2 p = view.position(i);
-  const NearestCell nearest = nearest_cell(snapshot.indices().geodesic(), p,
-                                           frontier_cells(share, parameters_.frontier_cell));
+  const std::vector<FrontierCell> cells = frontier_cells(share, parameters_.frontier_cell);
+  if (parameters_.grid_metric == GridMetric::kOctile) {
+    const GridPaths::Path path = grid(snapshot.indices()).nearest(p, cells);
+    // No free cell next to p sees p (a robot in a corner cell cut by walls): the exact
+    // distances to the cells below.
+    if (std::isfinite(path.length) && path.heading_point != p) {
+      Command c;
+      c.mode = RobotMode::kExplore;
+      c.frontier_length = share.length;
+      c.target = cells[path.target].point;
+      c.objective.H = path.length;
+      const Vec2 e = (1.0 / distance(path.heading_point, p)) * (path.heading_point - p);
+      c.velocity_direction = e;
+      c.step = path.length * e;
+      c.objective.gradient = -1.0 * e;
+      c.objective.gradient_norm = 1.0;
+      c.heading = std::atan2(e.y, e.x);
+      return c;
+    }
+  }
+  const NearestCell nearest = nearest_cell(snapshot.indices().geodesic(), p, cells);
   if (!std::isfinite(nearest.start.length)) return fallback_command(view, i, parameters_);
   Command c;
   c.mode = RobotMode::kExplore;

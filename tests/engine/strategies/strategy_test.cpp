@@ -163,6 +163,13 @@ TEST(CentroidalStrategy, FallbackSlowsDownOnlyToReachTheCentroid) {
   const WorldView view(snap, {{5.3, 3.4}});
   const Command c = FallbackStrategy(defaults()).command(view, 0);
   expect_near(normalised_velocity(c, 0.2), 0.2 * Vec2{-0.3, -0.4}, 1e-9);
+  // The other reading (fallback_speed full): speed v while the centroid (5, 3) is farther
+  // than v = 0.2 (here 0.5 m), u itself within v of it.
+  expect_near(normalised_velocity(c, 0.2, FallbackSpeed::kFull), 0.2 * Vec2{-0.6, -0.8}, 1e-9);
+  const WorldView near_view(snap, {{5.06, 3.08}});
+  const Command near = FallbackStrategy(defaults()).command(near_view, 0);
+  expect_near(normalised_velocity(near, 0.2, FallbackSpeed::kFull), {-0.06, -0.08}, 1e-9);
+  expect_near(normalised_velocity(near, 0.2), 0.2 * Vec2{-0.06, -0.08}, 1e-9);
 }
 
 TEST(CentroidalStrategy, FallbackOfTwoRobotsTargetsTheCentroidsOfTheirHalves) {

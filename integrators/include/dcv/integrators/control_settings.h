@@ -3,6 +3,7 @@
 /// The dynamics block of Fig. 4.8: how a strategy's Command becomes the robot's reference
 /// velocity ṗ_i — the normalised law of section 5.2, the saturated single integrator (3.13),
 /// the wall slide of the constant-speed heading laws — with its settings from the run config.
+#include "dcv/engine/strategies/control_law.h"
 #include "dcv/engine/strategies/strategy.h"
 #include "dcv/engine/visibility/contracted_visibility.h"
 #include "dcv/integrators/robot_dynamics.h"
@@ -19,6 +20,8 @@ struct ControlSettings {
   UnicycleGains unicycle{};                    ///< kUnicycle: k_ω, ω_max
   DoubleIntegratorGains double_integrator{};   ///< kDoubleIntegrator: k_d, a_max
   double epsilon = 0.0;    ///< ε of Q_ε, for the wall terms of robot_dynamics.h
+  /// The fallback law's speed under the normalised law (control_law.h).
+  FallbackSpeed fallback_speed = FallbackSpeed::kSaturated;
   /// Orientation in continuous time: the heading law (4.44) ṗ = v·u(δ*) would drive a robot
   /// heading at a wall out of Q. Within wall_slide_distance (r̄) of ∂Q_ε its velocity slides
   /// along the nearest wall (wall_sliding_velocity, robot_dynamics.h): the approach speed is

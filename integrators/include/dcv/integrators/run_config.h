@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dcv/engine/strategies/control_law.h"
 #include "dcv/engine/strategies/strategy_parameters.h"
 #include "dcv/integrators/cvode_integrator.h"
 #include "dcv/integrators/robot_dynamics.h"
@@ -105,12 +106,16 @@ struct RunConfig {
   double sigma = 2.0;                   ///< σ of the density (4.5), m
   double theta = 0.5;                   ///< θ, opening of the performance function (4.41)
   double speed = 0.2;                   ///< v, m/s (or m per iteration)
+  /// The fallback law's speed (section 5.2.2 as written, or v up to the centroid).
+  FallbackSpeed fallback_speed = FallbackSpeed::kSaturated;
   double gain = 1.0;                    ///< k in u = −k ∂H/∂p
   double max_speed = 0.2;               ///< u_max of the saturation (3.13), m/s
   double sagitta = 1e-3;                ///< chord tolerance of sensing arcs, m
   /// MinDist's frontier as grid cells of this size (m; the thesis's simulator: 0.2), or 0
   /// for the exact frontier (results/chapter5/README.md, "MinDist on a grid").
   double frontier_cell = 0.0;
+  /// With frontier_cell > 0: exact distances to the cells, or paths on the 8-connected grid.
+  GridMetric grid_metric = GridMetric::kGeodesic;
 
   double t_max = 2000.0;                ///< s (or iterations)
   double target_fraction = 1.0 - 1e-6;  ///< explored when |S|/|Q| ≥ this
@@ -143,6 +148,8 @@ const char* to_string(HeadingSearchMode);
 const char* to_string(StallEscape);
 const char* to_string(SeparatrixPerturb);
 const char* to_string(IntegratorKind);
+const char* to_string(FallbackSpeed);
+const char* to_string(GridMetric);
 
 /// Checks every value (σ > 0, ranges > 0, ε ≥ 0, N ≥ 1, tolerances > 0, ...: the lower
 /// bounds of run_config_fields.h) and the relations between fields. Throws

@@ -68,6 +68,8 @@ NameTable<HeadingSearchMode> heading_search_names();
 NameTable<StallEscape> stall_escape_names();
 NameTable<SeparatrixPerturb> separatrix_perturb_names();
 NameTable<IntegratorKind> integrator_names();
+NameTable<FallbackSpeed> fallback_speed_names();
+NameTable<GridMetric> grid_metric_names();
 
 /// The value named `name` in the table, or empty.
 template <class E>
@@ -120,6 +122,8 @@ void visit_fields(Config& c, Visitor& v) {
   v.number({"theta", "θ of the performance function (4.41) [rad]", kMaxTheta, kPositive},
            c.theta);
   v.number({"speed", "Speed v [m/s or m per iteration]", kSpeed, kPositive}, c.speed);
+  v.choice({"fallback_speed", "Fallback law's speed (section 5.2.2)"}, c.fallback_speed,
+           fallback_speed_names());
   v.number({"gain", "Gain k of u = -k ∂H/∂p", kRate, kPositive}, c.gain);
   v.number({"max_speed", "u_max of the saturation (3.13) [m/s]", kSpeed, kPositive},
            c.max_speed);
@@ -127,6 +131,8 @@ void visit_fields(Config& c, Visitor& v) {
   v.number({"frontier_cell", "MinDist: frontier as grid cells of this size, 0 exact [m]", kLength,
             kNonNegative},
            c.frontier_cell);
+  v.choice({"grid_metric", "MinDist on frontier cells: distance to a cell"}, c.grid_metric,
+           grid_metric_names());
   v.number({"t_max", "End time [s or iterations]", kTime, kPositive}, c.t_max);
   v.number({"target_fraction", "Explored when |S|/|Q| reaches this", kTolerance, kPositive},
            c.target_fraction);

@@ -9,11 +9,22 @@
 
 namespace dcv {
 
+/// How fast a robot in fallback mode moves toward the centroid m of its visibility set.
+enum class FallbackSpeed {
+  /// Section 5.2.2 as written: ṗ = v·u, u = m − p limited to ‖u‖ ≤ 1 — speed v·min(1 m,
+  /// ‖m − p‖)/1 m, slower than v within 1 m of the centroid (the default).
+  kSaturated,
+  /// The other reading: speed v until within v·(1 s or one iteration) of the centroid,
+  /// ṗ = u limited to ‖u‖ ≤ v (a discrete step then lands on m).
+  kFull,
+};
+
 /// The normalised law of section 5.2 in continuous time: constant speed v along
 /// velocity_direction (centroidal, MinDist, coverage; for orientation this is the heading
-/// law (4.44) ṗ = v(cos δ*, sin δ*)); in fallback mode ṗ = v·u with u = m − p limited to
-/// ‖u‖ ≤ 1 (section 5.2.2: slower only to reach the centroid). \pre speed ≥ 0.
-Vec2 normalised_velocity(const Command& command, double speed);
+/// law (4.44) ṗ = v(cos δ*, sin δ*)); in fallback mode the law of `fallback`.
+/// \pre speed ≥ 0.
+Vec2 normalised_velocity(const Command& command, double speed,
+                         FallbackSpeed fallback = FallbackSpeed::kSaturated);
 
 /// How the gain of the single integrator meets the gradient.
 enum class GainConvention {

@@ -14,11 +14,18 @@
 
 namespace dcv {
 
+/// A frontier cell: its grid coordinates (row = ⌊y/h⌋, column = ⌊x/h⌋) and its point.
+struct FrontierCell {
+  long row = 0;
+  long column = 0;
+  Vec2 point{};
+};
+
 /// One point per grid cell of size `cell` (> 0) that a piece of `share` passes through: the
 /// point of the share inside the cell nearest to the cell's centre (so every point lies on
 /// the exact frontier, in the closure of Q, within cell·√2/2 of its cell's centre). Cells are
 /// found by sampling each segment at cell/8 (a segment crossing a cell's corner over less
 /// than that may miss the cell); the points are ordered by cell (row, then column).
-std::vector<Vec2> frontier_cells(const FrontierShare& share, double cell);
+std::vector<FrontierCell> frontier_cells(const FrontierShare& share, double cell);
 
 }  // namespace dcv

@@ -48,6 +48,12 @@ enum class DomainModel {
   kVisibility,  ///< V*ε_{i,r̄} of (4.21) ∩ geodesic Voronoi cell
 };
 
+/// MinDist on the grid frontier (frontier_cell > 0): the distance to a frontier cell.
+enum class GridMetric {
+  kGeodesic,  ///< the exact d_g to the cell's point, the path's first segment (GeodesicSource)
+  kOctile,    ///< shortest 8-connected path over free grid cells (grid_paths.h), its first cell
+};
+
 /// Parameters of all strategies (engine's own struct: engine does not see the run config).
 struct StrategyParameters {
   double integration_range = 0.5;  ///< r̄, m (also the range r of H_area / H_lim)
@@ -67,6 +73,8 @@ struct StrategyParameters {
   /// MinDist only: the frontier as a set of grid cells of this size (m), as in the thesis's
   /// 0.2 m grid simulator (frontier_cells.h); 0: the exact frontier.
   double frontier_cell = 0.0;
+  /// MinDist with frontier_cell > 0: how the distance to a frontier cell is measured.
+  GridMetric grid_metric = GridMetric::kGeodesic;
   /// A-priori density φ(q) of the orientation objective (Remark 4.15); null: φ ≡ 1.
   std::shared_ptr<const Density> prior_density;
   /// Density of the coverage objectives (section 3.1); null: φ ≡ 1.

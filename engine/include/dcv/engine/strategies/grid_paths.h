@@ -1,0 +1,62 @@
+#pragma once
+/// \file
+/// Shortest paths on the grid of the thesis's simulator (results/chapter5/README.md,
+/// "MinDist on a grid"): the free cells of an axis-aligned grid of cell size h anchored at
+/// the origin (a cell is free when its centre lies strictly inside Q), 8-connected —
+/// neighbours whose centres see each other (the segment stays in Q), diagonal moves only
+/// between cells whose two orthogonal neighbours are free too — with step costs h and h·√2
+/// (the octile metric a grid planner's wavefront computes). Built once per map and cell
+/// size; queries are const.
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "dcv/engine/strategies/frontier_cells.h"
+#include "dcv/engine/strategies/world_snapshot.h"
+
+namespace dcv {
+
+class GridPaths {
+ public:
+  /// \throws std::invalid_argument for cell ≤ 0 or a grid of more than 4·10⁶ cells.
+  GridPaths(const MapIndices& indices, double cell);
+
+  struct Path {
+    double length = std::numeric_limits<double>::infinity();  ///< +∞: no frontier cell reached
+    std::size_t target = 0;  ///< index into the frontier cells of the query
+    /// Where the robot heads: the centre of the second cell of the path, or the target's
+    /// point when the path has one cell.
+    Vec2 heading_point{};
+  };
+  /// The grid-nearest of `targets` from p: Dijkstra from p's cell (initial cost |p − centre|;
+  /// if that cell is not free or p does not see its centre, from the free cells of the 3 × 3
+  /// block around it whose centres p sees), to the first target
+  /// cell settled (ties: the lower cell index). Frontier cells that are not free are
+  /// reached through a free neighbour (cost + the distance to the point).
+  Path nearest(Vec2 p, const std::vector<FrontierCell>& targets) const;
+
+  double cell() const { return cell_; }
+  std::size_t free_cells() const;
+
+ private:
+  std::size_t index(long row, long column) const {
+    return static_cast<std::size_t>(row - row0_) * static_cast<std::size_t>(columns_) +
+           static_cast<std::size_t>(column - column0_);
+  }
+  bool in_grid(long row, long column) const {
+    return row >= row0_ && row < row0_ + rows_ && column >= column0_ && column < column0_ + columns_;
+  }
+  Vec2 centre(long row, long column) const {
+    return {(static_cast<double>(column) + 0.5) * cell_, (static_cast<double>(row) + 0.5) * cell_};
+  }
+
+  const MapIndices* indices_;
+  double cell_;
+  long row0_ = 0, column0_ = 0, rows_ = 0, columns_ = 0;
+  std::vector<char> free_;
+  /// Per cell, bit k: the move to neighbour k (of kNeighbours in grid_paths.cpp) is allowed.
+  std::vector<unsigned char> moves_;
+};
+
+}  // namespace dcv
