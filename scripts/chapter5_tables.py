@@ -6,7 +6,7 @@ iterations (or seconds) to 90/95/98/100 % for MinDist, centroidal and orientatio
 next to the thesis's values, with the difference of the means in units of the thesis's σ.
 
     scripts/chapter5_tables.py results/chapter5/stats.json [--title "discrete time"]
-        [--override results/chapter5/stats_grid_mindist.json]
+        [--override results/chapter5/stats_grid_mindist.json --override-strategy mindist]
 
 --override: the groups of a second stats file replace those of the same map and strategy
 (e.g. MinDist on the grid frontier, frontier_cell 0.2, in place of the exact MinDist).
@@ -41,10 +41,16 @@ def main():
     parser.add_argument("stats")
     parser.add_argument("--title", default="")
     parser.add_argument("--override", default="")
+    parser.add_argument("--override-strategy", default="",
+                        help="the override's strategy when its batch fixes it in `base`")
     args = parser.parse_args()
     groups = json.load(open(args.stats))
     if args.override:
-        groups += json.load(open(args.override))  # later groups win below
+        extra = json.load(open(args.override))
+        for g in extra:
+            if "strategy" not in g["params"] and args.override_strategy:
+                g["params"]["strategy"] = args.override_strategy
+        groups += extra  # later groups win below
     ours = {}
     for g in groups:
         m, s = map_key(g["params"].get("map", "")), g["params"].get("strategy", "")

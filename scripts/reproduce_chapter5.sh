@@ -78,6 +78,7 @@ for mode in $modes; do
   if [ "$mode" = discrete ]; then
     for grid in grid_mindist grid_octile_mindist; do
       python3 scripts/chapter5_tables.py "$out/stats.json" --override "$out/stats_$grid.json" \
+          --override-strategy mindist \
           --title "discrete time, $grid, shards $shards of 5" > "$out/tables_discrete_$grid.md"
     done
     {
