@@ -40,6 +40,11 @@ mkdir -p "$work" "$out"
 # The reversal experiment (README "Why four rooms differ"): 10 traced runs per cell.
 "$cli" batch "$out/batch_traced_discrete.json" --out "$work/traced.jsonl" --jobs "$jobs" --resume
 python3 scripts/chapter5_reversals.py "$work/traced.jsonl" > "$out/reversals_discrete.md"
+# The zig-zag of MinDist on the grid frontier (README "MinDist on a grid"): 10 traced runs per
+# map and frontier (exact, cells with d_g, cells with octile paths).
+"$cli" batch "$out/batch_traced_grid_mindist_discrete.json" --out "$work/traced_grid.jsonl" \
+    --jobs "$jobs" --resume
+python3 scripts/chapter5_reversals.py "$work/traced_grid.jsonl" > "$out/reversals_grid_mindist_discrete.md"
 # MinDist on the grid frontier (README "MinDist on a grid"): exact distances to the cells
 # (grid_mindist) and paths on the 8-connected grid (grid_octile_mindist), 5 shards each.
 for grid in grid_mindist grid_octile_mindist; do
