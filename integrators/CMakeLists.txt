@@ -8,6 +8,7 @@ add_library(dcv_integrators
   src/closed_loop_model.cpp
   src/robot_dynamics.cpp
   src/start_positions.cpp
+  src/cell_measure.cpp
   src/admissible_move.cpp
   src/exploration_loop.cpp
   src/discrete_run.cpp

@@ -9,7 +9,8 @@
 #   grid frontier of the thesis's simulator (frontier_cell 0.2; batch_grid_mindist_discrete.json
 #   and batch_grid_octile_mindist_discrete.json, 1000 runs per map each, the same starts as
 #   the exact MinDist's); and the fallback at full speed (batch_fallback_full_discrete.json,
-#   200 runs per cell).
+#   200 runs per cell); and the thesis's grid measure of the explored fraction
+#   (batch_measure_cells_discrete.json, 200 runs per cell).
 # Every batch runs as 5 shards into build/chapter5/ with --resume: a killed reproduction
 # continues where it stopped; shard K alone (--shards K) is a fifth of the runs of every cell,
 # the same replicates in each (k mod 5 = r mod 5), a valid smaller reproduction.
@@ -59,6 +60,12 @@ for grid in grid_mindist grid_octile_mindist; do
   mv "$out/stats_$grid.json.tmp" "$out/stats_$grid.json"
   "$cli" stats "$work/$grid.jsonl" --svg-dir "$out/plots_$grid" > "$out/stats_$grid.md"
 done
+# The thesis's grid measure of the explored fraction (README "Cells explored only when
+# inside S"): 200 runs per cell from the same starts.
+"$cli" batch "$out/batch_measure_cells_discrete.json" --out "$work/measure_cells.jsonl" \
+    --jobs "$jobs" --resume
+"$cli" stats "$work/measure_cells.jsonl" --json > "$out/stats_measure_cells.json.tmp"
+mv "$out/stats_measure_cells.json.tmp" "$out/stats_measure_cells.json"
 # The fallback law at full speed (README "The fallback's speed"): 200 runs per cell, the
 # starts of the first 200 replicates of the discrete batch.
 "$cli" batch "$out/batch_fallback_full_discrete.json" --out "$work/fallback_full.jsonl" \
@@ -95,6 +102,9 @@ for mode in $modes; do
       echo
       python3 scripts/paired_difference.py "$work/discrete.jsonl" "$work/fallback_full.jsonl" \
           --label-a "fallback saturated (5.2.2)" --label-b "fallback at full speed"
+      echo
+      python3 scripts/paired_difference.py "$work/discrete.jsonl" "$work/measure_cells.jsonl" \
+          --label-a "explored fraction |S|/|Q|" --label-b "cells of 0.2 m inside S"
     } > "$out/paired_discrete.md"
   fi
   echo "reproduce_chapter5: $mode: $(wc -l < "$work/$mode.jsonl") runs, $(( $(date +%s) - begin )) s wall"

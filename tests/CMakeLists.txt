@@ -72,6 +72,7 @@ dcv_add_test_suite(dcv_integrators_tests LABEL scenario TIMEOUT 300
     integrators/admissible_move_test.cpp
     integrators/exploration_test.cpp
     integrators/failure_test.cpp
+    integrators/cell_measure_test.cpp
     integrators/dynamics_test.cpp
     integrators/physics_reference_test.cpp
     integrators/scenario_test.cpp

@@ -151,10 +151,18 @@ void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {
     share_empty_[i] = empty;
   }
   fraction_ = explored_.explored_fraction();
+  measured_ = fraction_;
+  if (config_.measure_cell > 0.0) {
+    if (!cells_) cells_.emplace(indices_, config_.measure_cell);
+    measured_ = cells_->fraction(snapshot_->frontier(), snapshot_->explored_predicate());
+    // The run ends on |S|/|Q| ≥ target: slivers of less than the 1e-6 left may still cross
+    // a cell, which the grid would not resolve; the measure is complete from then on.
+    if (explored()) measured_ = 1.0;
+  }
   for (std::size_t k = 0; k < kMilestoneFractions.size(); ++k) {
     const double f = k + 1 == kMilestoneFractions.size() ? config_.target_fraction
                                                          : kMilestoneFractions[k];
-    if (!trace_.milestones[k] && fraction_ >= f) {
+    if (!trace_.milestones[k] && measured_ >= f) {
       trace_.milestones[k] = t;
       trace_.events.push_back({t, "milestone", -1, fraction_name(kMilestoneFractions[k])});
     }
@@ -251,7 +259,7 @@ void ExplorationLoop::sample(double t, const std::vector<Vec2>& positions,
   const WorldView view(*snapshot_, positions, physical ? unicycle_headings : headings_);
   TraceSample s;
   s.t = t;
-  s.explored_fraction = fraction_;
+  s.explored_fraction = measured_;
   int unemployed = 0;
   s.robots.resize(failed_at_.size());
   for (std::size_t robot = 0; robot < failed_at_.size(); ++robot) {

@@ -14,6 +14,7 @@
 #include "dcv/integrators/closed_loop_model.h"
 #include "dcv/integrators/control_settings.h"
 #include "dcv/integrators/run_exploration.h"
+#include "cell_measure.h"
 
 namespace dcv::detail {
 
@@ -150,7 +151,10 @@ class ExplorationLoop {
   std::optional<WorldSnapshot> snapshot_;
   std::vector<double> headings_;
   std::vector<bool> share_empty_;
-  double fraction_ = 0.0;
+  double fraction_ = 0.0;   ///< |S|/|Q|: when the run ends
+  /// What the trace reports: fraction_, or the share of cells in S (config.measure_cell).
+  double measured_ = 0.0;
+  std::optional<CellMeasure> cells_;
   Trace trace_;
   std::mt19937_64 rng_;
   // Stall watch: the last progress checkpoint.

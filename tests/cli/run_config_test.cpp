@@ -168,7 +168,7 @@ TEST(RunConfigJson, DocsListEveryKey) {
       EXPECT_NE(doc.str().find("`" + key + "`"), std::string::npos) << key;
     }
   }
-  EXPECT_EQ(keys, 45);  // run_config_fields.h: a new field needs its row in docs/run-config.md
+  EXPECT_EQ(keys, 46);  // run_config_fields.h: a new field needs its row in docs/run-config.md
 }
 
 TEST(RunConfigJson, GroupsMustBeObjectsAndChoicesListTheirNames) {

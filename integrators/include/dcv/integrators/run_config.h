@@ -119,6 +119,10 @@ struct RunConfig {
 
   double t_max = 2000.0;                ///< s (or iterations)
   double target_fraction = 1.0 - 1e-6;  ///< explored when |S|/|Q| ≥ this
+  /// With h > 0 the trace's explored fraction and milestones count grid cells of size h
+  /// lying in Q that lie entirely in S, as the thesis's grid simulator does; the run still
+  /// ends on |S|/|Q| ≥ target_fraction. 0: |S|/|Q|.
+  double measure_cell = 0.0;
   double sample_spacing = 1.0;          ///< s between trace samples
   /// Record every mapping update (time, positions, headings, sensing points) in the trace's
   /// mapping_log, from which the analysis rebuilds each snapshot (docs/analysis.md).

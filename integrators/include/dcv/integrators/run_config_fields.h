@@ -136,6 +136,9 @@ void visit_fields(Config& c, Visitor& v) {
   v.number({"t_max", "End time [s or iterations]", kTime, kPositive}, c.t_max);
   v.number({"target_fraction", "Explored when |S|/|Q| reaches this", kTolerance, kPositive},
            c.target_fraction);
+  v.number({"measure_cell", "Explored fraction as cells of this size inside S, 0 exact [m]",
+            kLength, kNonNegative},
+           c.measure_cell);
   v.number({"sample_spacing", "Time between trace samples [s or iterations]", kTime,
             kPositive},
            c.sample_spacing);
