@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "dcv/engine/strategies/grid_extent.h"
 #include "dcv/engine/strategies/world_snapshot.h"
 
 namespace dcv::detail {
@@ -28,8 +29,10 @@ class CellMeasure {
     long row, column;
     bool explored = false;
   };
-  double size_;
-  long row0_ = 0, column0_ = 0, rows_ = 0, columns_ = 0;
+  /// Calls f(row, column) for every cell whose open interior [a, b] meets.
+  template <class F>
+  void for_each_cell_met(Vec2 a, Vec2 b, F&& f) const;
+  GridExtent grid_;
   std::vector<Cell> cells_;          ///< the cells in Q
   std::vector<long> slot_;           ///< grid index → index into cells_, −1 if not in Q
   std::vector<unsigned> crossed_at_; ///< per cells_ entry: the call that last saw it crossed

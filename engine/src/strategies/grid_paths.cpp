@@ -19,38 +19,25 @@ constexpr std::array<std::pair<int, int>, 8> kNeighbours{{
 
 }  // namespace
 
-GridPaths::GridPaths(const MapIndices& indices, double cell) : indices_(&indices), cell_(cell) {
-  if (!(cell > 0.0) || !std::isfinite(cell)) {
-    throw std::invalid_argument("GridPaths: cell must be > 0");
-  }
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (const Vec2 v : indices.map().boundary) {
-    x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
-  }
-  row0_ = static_cast<long>(std::floor(y0 / cell));
-  column0_ = static_cast<long>(std::floor(x0 / cell));
-  rows_ = static_cast<long>(std::floor(y1 / cell)) - row0_ + 1;
-  columns_ = static_cast<long>(std::floor(x1 / cell)) - column0_ + 1;
-  if (static_cast<double>(rows_) * static_cast<double>(columns_) > 4e6) {
-    throw std::invalid_argument("GridPaths: more than 4e6 cells (use a larger cell)");
-  }
-  const std::size_t n = static_cast<std::size_t>(rows_ * columns_);
+GridPaths::GridPaths(const MapIndices& indices, double cell)
+    : indices_(&indices), grid_(GridExtent::of(indices.map(), cell, "GridPaths")) {
+  const std::size_t n = grid_.size();
   free_.assign(n, 0);
   moves_.assign(n, 0);
-  for (long r = row0_; r < row0_ + rows_; ++r) {
-    for (long c = column0_; c < column0_ + columns_; ++c) {
-      free_[index(r, c)] = indices.contracted().locate(centre(r, c)) == Side::kInside;
+  for (long r = grid_.row0; r < grid_.row0 + grid_.rows; ++r) {
+    for (long c = grid_.column0; c < grid_.column0 + grid_.columns; ++c) {
+      free_[grid_.index(r, c)] = indices.contracted().locate(grid_.centre(r, c)) == Side::kInside;
     }
   }
-  for (long r = row0_; r < row0_ + rows_; ++r) {
-    for (long c = column0_; c < column0_ + columns_; ++c) {
-      if (!free_[index(r, c)]) continue;
+  for (long r = grid_.row0; r < grid_.row0 + grid_.rows; ++r) {
+    for (long c = grid_.column0; c < grid_.column0 + grid_.columns; ++c) {
+      if (!free_[grid_.index(r, c)]) continue;
       for (std::size_t k = 0; k < kNeighbours.size(); ++k) {
         const long nr = r + kNeighbours[k].first, nc = c + kNeighbours[k].second;
-        if (!in_grid(nr, nc) || !free_[index(nr, nc)]) continue;
-        if (k >= 4 && !(free_[index(nr, c)] && free_[index(r, nc)])) continue;  // no corner cutting
-        if (!indices.geodesic().visible(centre(r, c), centre(nr, nc))) continue;
-        moves_[index(r, c)] |= static_cast<unsigned char>(1u << k);
+        if (!grid_.contains(nr, nc) || !free_[grid_.index(nr, nc)]) continue;
+        if (k >= 4 && !(free_[grid_.index(nr, c)] && free_[grid_.index(r, nc)])) continue;  // no corner cutting
+        if (!indices.geodesic().visible(grid_.centre(r, c), grid_.centre(nr, nc))) continue;
+        moves_[grid_.index(r, c)] |= static_cast<unsigned char>(1u << k);
       }
     }
   }
@@ -69,33 +56,33 @@ GridPaths::Path GridPaths::nearest(Vec2 p, const std::vector<FrontierCell>& targ
   std::vector<std::vector<std::pair<std::size_t, double>>> target_at(n);
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const FrontierCell& f = targets[t];
-    if (in_grid(f.row, f.column) && free_[index(f.row, f.column)]) {
-      target_at[index(f.row, f.column)].push_back({t, 0.0});
+    if (grid_.contains(f.row, f.column) && free_[grid_.index(f.row, f.column)]) {
+      target_at[grid_.index(f.row, f.column)].push_back({t, 0.0});
       continue;
     }
     for (const auto& [dr, dc] : kNeighbours) {
       const long r = f.row + dr, c = f.column + dc;
-      if (!in_grid(r, c) || !free_[index(r, c)]) continue;
-      if (!indices_->geodesic().visible(centre(r, c), f.point)) continue;
-      target_at[index(r, c)].push_back({t, distance(centre(r, c), f.point)});
+      if (!grid_.contains(r, c) || !free_[grid_.index(r, c)]) continue;
+      if (!indices_->geodesic().visible(grid_.centre(r, c), f.point)) continue;
+      target_at[grid_.index(r, c)].push_back({t, distance(grid_.centre(r, c), f.point)});
     }
   }
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   std::vector<std::size_t> parent(n, n);
   using Item = std::tuple<double, std::size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  const long pr = static_cast<long>(std::floor(p.y / cell_));
-  const long pc = static_cast<long>(std::floor(p.x / cell_));
+  const long pr = static_cast<long>(std::floor(p.y / grid_.cell));
+  const long pc = static_cast<long>(std::floor(p.x / grid_.cell));
   // The robot's own cell if free (a grid planner's start), else the free cells around it.
-  const bool own = in_grid(pr, pc) && free_[index(pr, pc)] &&
-                   indices_->geodesic().visible(p, centre(pr, pc));
+  const bool own = grid_.contains(pr, pc) && free_[grid_.index(pr, pc)] &&
+                   indices_->geodesic().visible(p, grid_.centre(pr, pc));
   for (long r = pr - 1; r <= pr + 1; ++r) {
     for (long c = pc - 1; c <= pc + 1; ++c) {
       if (own && (r != pr || c != pc)) continue;
-      if (!in_grid(r, c) || !free_[index(r, c)]) continue;
-      if (!indices_->geodesic().visible(p, centre(r, c))) continue;
-      const std::size_t i = index(r, c);
-      const double d = distance(p, centre(r, c));
+      if (!grid_.contains(r, c) || !free_[grid_.index(r, c)]) continue;
+      if (!indices_->geodesic().visible(p, grid_.centre(r, c))) continue;
+      const std::size_t i = grid_.index(r, c);
+      const double d = distance(p, grid_.centre(r, c));
       if (d < dist[i]) dist[i] = d, heap.push({d, i});
     }
   }
@@ -108,12 +95,12 @@ GridPaths::Path GridPaths::nearest(Vec2 p, const std::vector<FrontierCell>& targ
     for (const auto& [t, extra] : target_at[i]) {
       if (d + extra < best.length) best.length = d + extra, best.target = t, reached = i;
     }
-    const long r = row0_ + static_cast<long>(i / static_cast<std::size_t>(columns_));
-    const long c = column0_ + static_cast<long>(i % static_cast<std::size_t>(columns_));
+    const long r = grid_.row0 + static_cast<long>(i / static_cast<std::size_t>(grid_.columns));
+    const long c = grid_.column0 + static_cast<long>(i % static_cast<std::size_t>(grid_.columns));
     for (std::size_t k = 0; k < kNeighbours.size(); ++k) {
       if (!(moves_[i] & (1u << k))) continue;
-      const std::size_t j = index(r + kNeighbours[k].first, c + kNeighbours[k].second);
-      const double step = k < 4 ? cell_ : cell_ * std::sqrt(2.0);
+      const std::size_t j = grid_.index(r + kNeighbours[k].first, c + kNeighbours[k].second);
+      const double step = k < 4 ? grid_.cell : grid_.cell * std::sqrt(2.0);
       if (d + step < dist[j]) dist[j] = d + step, parent[j] = i, heap.push({d + step, j});
     }
   }
@@ -124,9 +111,9 @@ GridPaths::Path GridPaths::nearest(Vec2 p, const std::vector<FrontierCell>& targ
   if (second == n) {
     best.heading_point = targets[best.target].point;
   } else {
-    const long r = row0_ + static_cast<long>(second / static_cast<std::size_t>(columns_));
-    const long c = column0_ + static_cast<long>(second % static_cast<std::size_t>(columns_));
-    best.heading_point = centre(r, c);
+    const long r = grid_.row0 + static_cast<long>(second / static_cast<std::size_t>(grid_.columns));
+    const long c = grid_.column0 + static_cast<long>(second % static_cast<std::size_t>(grid_.columns));
+    best.heading_point = grid_.centre(r, c);
   }
   return best;
 }

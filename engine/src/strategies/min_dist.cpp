@@ -58,6 +58,16 @@ NearestCell nearest_cell(const GeodesicMap& map, Vec2 p, const std::vector<Front
   return best;
 }
 
+/// MinDist's command of (3.27) heading along the unit vector e with H = d (the distance to
+/// q*): step d·e, gradient −e (norm 1).
+void head_along(Command& c, Vec2 e, double d) {
+  c.velocity_direction = e;
+  c.step = d * e;
+  c.objective.gradient = -1.0 * e;
+  c.objective.gradient_norm = 1.0;
+  c.heading = std::atan2(e.y, e.x);
+}
+
 }  // namespace
 
 Command MinDistStrategy::do_command(const WorldView& view, std::size_t i) const {
@@ -99,11 +109,7 @@ Command MinDistStrategy::do_command(const WorldView& view, std::size_t i) const 
         }
       }
     }
-    c.velocity_direction = e;
-    c.step = nearest.distance * e;
-    c.objective.gradient = -1.0 * e;
-    c.objective.gradient_norm = 1.0;
-    c.heading = std::atan2(e.y, e.x);
+    head_along(c, e, nearest.distance);
   }
   return c;
 }
@@ -123,12 +129,8 @@ Command MinDistStrategy::grid_command(const WorldView& view, std::size_t i) cons
       c.frontier_length = share.length;
       c.target = cells[path.target].point;
       c.objective.H = path.length;
-      const Vec2 e = (1.0 / distance(path.heading_point, p)) * (path.heading_point - p);
-      c.velocity_direction = e;
-      c.step = path.length * e;
-      c.objective.gradient = -1.0 * e;
-      c.objective.gradient_norm = 1.0;
-      c.heading = std::atan2(e.y, e.x);
+      head_along(c, (1.0 / distance(path.heading_point, p)) * (path.heading_point - p),
+                 path.length);
       return c;
     }
   }
@@ -150,11 +152,7 @@ Command MinDistStrategy::grid_command(const WorldView& view, std::size_t i) cons
       e = leg_past_corner(p, w, pass_side(p, w, nearest.cell, snapshot.indices().corners()),
                           parameters_.epsilon);
     }
-    c.velocity_direction = e;
-    c.step = nearest.start.length * e;
-    c.objective.gradient = -1.0 * e;
-    c.objective.gradient_norm = 1.0;
-    c.heading = std::atan2(e.y, e.x);
+    head_along(c, e, nearest.start.length);
   }
   return c;
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dcv/engine/strategies/frontier_cells.h"
+#include "dcv/engine/strategies/grid_extent.h"
 #include "dcv/engine/strategies/world_snapshot.h"
 
 namespace dcv {
@@ -36,24 +37,12 @@ class GridPaths {
   /// reached through a free neighbour (cost + the distance to the point).
   Path nearest(Vec2 p, const std::vector<FrontierCell>& targets) const;
 
-  double cell() const { return cell_; }
+  double cell() const { return grid_.cell; }
   std::size_t free_cells() const;
 
  private:
-  std::size_t index(long row, long column) const {
-    return static_cast<std::size_t>(row - row0_) * static_cast<std::size_t>(columns_) +
-           static_cast<std::size_t>(column - column0_);
-  }
-  bool in_grid(long row, long column) const {
-    return row >= row0_ && row < row0_ + rows_ && column >= column0_ && column < column0_ + columns_;
-  }
-  Vec2 centre(long row, long column) const {
-    return {(static_cast<double>(column) + 0.5) * cell_, (static_cast<double>(row) + 0.5) * cell_};
-  }
-
   const MapIndices* indices_;
-  double cell_;
-  long row0_ = 0, column0_ = 0, rows_ = 0, columns_ = 0;
+  GridExtent grid_;
   std::vector<char> free_;
   /// Per cell, bit k: the move to neighbour k (of kNeighbours in grid_paths.cpp) is allowed.
   std::vector<unsigned char> moves_;
