@@ -9,18 +9,12 @@
 #include <map>
 #include <sstream>
 
-#include "svg_text.h"
+#include "svg_canvas.h"
 
 namespace dcv::cli {
 namespace {
 
-constexpr const char* kUnexplored = "#d9d9d9";
-constexpr const char* kExplored = "#ffffff";
-constexpr const char* kWall = "#000000";
-constexpr const char* kFrontier = "#d62728";
 constexpr const char* kSeparatrix = "#000000";
-constexpr const char* kRobotColours[] = {"#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd",
-                                         "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
 
 struct ClassStyle {
   const char* kind;
@@ -46,37 +40,11 @@ constexpr AngleBin kAngleBins[] = {
     {90.0, "#d73027", "angle > 90 deg (ascends H*)"},
 };
 
-std::string num(double v) { return fixed_number(v, 4); }
+std::string num(double v) { return svg_number(v); }
 
-class Canvas {
- public:
-  Canvas(double x0, double y1, double scale) : x0_(x0), y1_(y1), s_(scale) {}
-  double px(double v) const { return (v - x0_) * s_; }
-  double py(double v) const { return (y1_ - v) * s_; }
-  std::string x(double v) const { return num(px(v)); }
-  std::string y(double v) const { return num(py(v)); }
-  std::string len(double v) const { return num(v * s_); }
-  std::string point(Vec2 p) const { return x(p.x) + "," + y(p.y); }
-  std::string rings(const std::vector<Ring>& rs) const {
-    std::string d;
-    for (const Ring& r : rs) {
-      for (std::size_t i = 0; i < r.size(); ++i) d += (i == 0 ? "M" : "L") + point(r[i]) + " ";
-      if (!r.empty()) d += "Z ";
-    }
-    return d;
-  }
-  std::string polyline(const std::vector<Vec2>& pts) const {
-    std::string d;
-    for (std::size_t i = 0; i < pts.size(); ++i) d += (i == 0 ? "M" : "L") + point(pts[i]) + " ";
-    return d;
-  }
-
- private:
-  double x0_, y1_, s_;
-};
 
 /// Path data of one arrow centred at q along u (unit), `length` m long.
-std::string arrow(const Canvas& c, Vec2 q, Vec2 u, double length) {
+std::string arrow(const MapCanvas& c, Vec2 q, Vec2 u, double length) {
   const Vec2 tail = q - (0.5 * length) * u, head = q + (0.5 * length) * u;
   const double wing = 0.35 * length, ca = std::cos(0.45), sa = std::sin(0.45);
   const Vec2 back{-u.x, -u.y};
@@ -128,7 +96,7 @@ std::string render_field_svg(const FieldPicture& pic, double ppm) {
   }
   const double margin = 0.02 * std::max(xmax - xmin, ymax - ymin);
   xmin -= margin, ymin -= margin, xmax += margin, ymax += margin;
-  const Canvas c(xmin, ymax, ppm);
+  const MapCanvas c(xmin, ymax, ppm);
   const double width = (xmax - xmin) * ppm, height = (ymax - ymin) * ppm;
   const double base = std::max(1.0, 0.02 * ppm);
   const std::string stroke = num(base);

@@ -5,51 +5,15 @@
 #include <limits>
 #include <sstream>
 
-#include "svg_text.h"
+#include "svg_canvas.h"
 
 namespace dcv::cli {
 namespace {
 
-// Colours after the thesis's figures: explored space light, unexplored grey, frontier red.
-constexpr const char* kUnexplored = "#d9d9d9";
-constexpr const char* kExplored = "#ffffff";
-constexpr const char* kWall = "#000000";
-constexpr const char* kFrontier = "#d62728";
 constexpr const char* kCell = "#1f77b4";
-constexpr const char* kRobotColours[] = {"#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd",
-                                         "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
 
-std::string num(double v) { return fixed_number(v, 4); }
+std::string num(double v) { return svg_number(v); }
 
-class Canvas {
- public:
-  Canvas(double x0, double y1, double scale) : x0_(x0), y1_(y1), s_(scale) {}
-  std::string x(double v) const { return num((v - x0_) * s_); }
-  std::string y(double v) const { return num((y1_ - v) * s_); }
-  std::string len(double v) const { return num(v * s_); }
-
-  /// SVG path data of closed rings (evenodd fill makes holes).
-  std::string rings(const std::vector<Ring>& rs) const {
-    std::string d;
-    for (const Ring& r : rs) {
-      for (std::size_t i = 0; i < r.size(); ++i) {
-        d += (i == 0 ? "M" : "L") + x(r[i].x) + "," + y(r[i].y) + " ";
-      }
-      if (!r.empty()) d += "Z ";
-    }
-    return d;
-  }
-  std::string polyline(const std::vector<Vec2>& pts) const {
-    std::string d;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      d += (i == 0 ? "M" : "L") + x(pts[i].x) + "," + y(pts[i].y) + " ";
-    }
-    return d;
-  }
-
- private:
-  double x0_, y1_, s_;
-};
 
 }  // namespace
 
@@ -68,7 +32,7 @@ std::string render_svg(const Picture& pic, double ppm) {
   ymin -= margin;
   xmax += margin;
   ymax += margin;
-  const Canvas c(xmin, ymax, ppm);
+  const MapCanvas c(xmin, ymax, ppm);
   const double width = (xmax - xmin) * ppm, height = (ymax - ymin) * ppm;
   const std::string stroke = num(std::max(1.0, 0.02 * ppm));
 
