@@ -13,22 +13,12 @@
 #include "dcv/engine/explored/explored_set.h"
 #include "dcv/engine/strategies/world_snapshot.h"
 
+#include "support/geometry_test_maps.h"
 namespace dcv {
 namespace {
 
-Ring box(double x0, double y0, double x1, double y1) {
-  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-}
-
-PolygonMap make_map(Ring boundary, std::vector<Ring> obstacles_ccw = {}) {
-  PolygonMap map;
-  map.boundary = std::move(boundary);
-  for (Ring& o : obstacles_ccw) {
-    std::reverse(o.begin(), o.end());
-    map.obstacles.push_back(std::move(o));
-  }
-  return map;
-}
+using test_maps::box;
+using test_maps::make;
 
 StrategyParameters parameters() {
   StrategyParameters s;
@@ -43,7 +33,7 @@ StrategyParameters parameters() {
 // critical point is the robot's position, a maximum; everywhere else the field points away
 // from it, to the frontier.
 TEST(VectorField, FirstSensingInAnOpenRoomHasOneMaximumAtTheRobot) {
-  const MapIndices indices(make_map(box(0, 0, 10, 6)));
+  const MapIndices indices(make(box(0, 0, 10, 6)));
   const Vec2 c{5.0, 3.0};
   ExploredSet explored(indices.map());
   explored.add(indices.visibility().limited_visibility_polygon(c, 1.0, 1e-3));
@@ -73,7 +63,7 @@ TEST(VectorField, FirstSensingInAnOpenRoomHasOneMaximumAtTheRobot) {
 // neither the west frontier (x ≥ 3.5) nor the wall (x ≤ 5.5) φ depends on y alone: every
 // point of the midline y = 3 is critical, unstable across it and neutral along it.
 TEST(VectorField, RobotAtAWallHasALineOfCriticalPoints) {
-  const MapIndices indices(make_map(box(0, 0, 6, 6)));
+  const MapIndices indices(make(box(0, 0, 6, 6)));
   const std::vector<Polyline> frontier{{{6.0, 2.0}, {2.0, 2.0}, {2.0, 4.0}, {6.0, 4.0}}};
   const auto in_corridor = [](Vec2 q) { return q.x >= 2 && q.y >= 2 && q.y <= 4; };
   const Vec2 robot{5.8, 3.0};
@@ -106,7 +96,7 @@ TEST(VectorField, RobotAtAWallHasALineOfCriticalPoints) {
 // Two frontiers x = 1 and x = 5 across a corridor: the separatrix — the points of maximal
 // distance to the frontier, where the way to the frontier jumps (Fig. 4.7) — is the axis x = 3.
 TEST(VectorField, SymmetricTwoFrontierCorridorHasTheSeparatrixOnTheAxis) {
-  const MapIndices indices(make_map(box(0, 0, 6, 3)));
+  const MapIndices indices(make(box(0, 0, 6, 3)));
   const std::vector<Polyline> frontier{{{1.0, 0.0}, {1.0, 3.0}}, {{5.0, 0.0}, {5.0, 3.0}}};
   const auto between = [](Vec2 q) { return q.x >= 1 && q.x <= 5; };
   const WorldSnapshot snapshot(indices, frontier, between, {{3.0, 1.5}});
@@ -134,7 +124,7 @@ TEST(VectorField, SymmetricTwoFrontierCorridorHasTheSeparatrixOnTheAxis) {
 }
 
 TEST(VectorField, RobotWithoutFrontierHasNoCriticalPointsAndBadOptionsAreRefused) {
-  const MapIndices indices(make_map(box(0, 0, 10, 4)));
+  const MapIndices indices(make(box(0, 0, 10, 4)));
   // The frontier x = 1 lies in robot 0's cell only: robot 1 (at x = 8) is unemployed.
   const std::vector<Polyline> frontier{{{1.0, 0.0}, {1.0, 4.0}}};
   const auto right_of = [](Vec2 q) { return q.x >= 1; };
@@ -167,7 +157,7 @@ TEST(VectorField, RobotWithoutFrontierHasNoCriticalPointsAndBadOptionsAreRefused
 // term the r̄² part of H* cancels, so (4.23) is the exact gradient of H* — with the Voronoi
 // domain (4.1) and with V*ε (4.21) forced — to the difference error.
 TEST(AssumptionFourTwo, ConvexRoomAgreesToTheDifferenceError) {
-  const MapIndices indices(make_map(box(0, 0, 4, 3)));
+  const MapIndices indices(make(box(0, 0, 4, 3)));
   const std::vector<Polyline> frontier{{{3.0, 0.0}, {3.0, 3.0}}};
   const auto left_of = [](Vec2 q) { return q.x <= 3; };
   const WorldSnapshot snapshot(indices, frontier, left_of, {{1.5, 1.5}});
@@ -194,7 +184,7 @@ TEST(AssumptionFourTwo, ConvexRoomAgreesToTheDifferenceError) {
 // Beside a reflex vertex w the shadow edge behind w moves with p, and its boundary term
 // ∮(‖q − p‖² − r̄²)φ v·n ds is what Assumption 4.2 drops: there the gradients differ.
 TEST(AssumptionFourTwo, BesideAReflexVertexTheGradientsDiffer) {
-  const MapIndices indices(make_map(box(0, 0, 3, 2.5), {box(1.5, 0.75, 2.25, 1.75)}));
+  const MapIndices indices(make(box(0, 0, 3, 2.5), {box(1.5, 0.75, 2.25, 1.75)}));
   const std::vector<Polyline> frontier{{{2.75, 0.0}, {2.75, 2.5}}};
   const auto left_of = [](Vec2 q) { return q.x <= 2.75; };
   const WorldSnapshot snapshot(indices, frontier, left_of, {{0.75, 1.25}});

@@ -13,20 +13,14 @@
 #include "dcv/engine/explored/explored_set.h"
 #include "dcv/engine/strategies/world_snapshot.h"
 
+#include "support/geometry_test_maps.h"
 namespace dcv {
 namespace {
 
+using test_maps::box;
+using test_maps::make;
+
 constexpr double kPi = std::numbers::pi;
-
-Ring box(double x0, double y0, double x1, double y1) {
-  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-}
-
-PolygonMap make_map(Ring boundary) {
-  PolygonMap map;
-  map.boundary = std::move(boundary);
-  return map;
-}
 
 StrategyParameters centroidal_parameters() {
   StrategyParameters s;
@@ -75,7 +69,7 @@ TEST(CriticalPointClass, ClassifiesBySignsBeyondTheTolerance) {
 // H_cover (3.14) with φ ≡ 1 for one robot in a square: the domain is Q itself, so
 // ∂H/∂p = 2A(p − m) exactly and the Hessian is 2A·I everywhere; the centroid is a minimum.
 TEST(Hessian, CoverageCentroidOfASquareIsAMinimumWithHessianTwoAI) {
-  const MapIndices indices(make_map(box(0, 0, 2, 2)));
+  const MapIndices indices(make(box(0, 0, 2, 2)));
   const WorldSnapshot snapshot(indices, {}, [](Vec2) { return true; }, {{1.0, 1.0}});
   const WorldView view(snapshot, {{1.0, 1.0}});
   const HessianProbe probe(StrategyType::kCoverageCover, centroidal_parameters());
@@ -100,7 +94,7 @@ TEST(Hessian, CoverageCentroidOfASquareIsAMinimumWithHessianTwoAI) {
 // Jacobian of G(p) = −2∫_B u φ(p + u) du at the centre is −2π∫₀^r̄ ρ² f'(ρ) dρ · I < 0:
 // a maximum (4.12), the unstable equilibrium of Cor. 4.2.
 TEST(Hessian, RobotRightAfterItsFirstSensingSitsOnAMaximum) {
-  const MapIndices indices(make_map(box(0, 0, 10, 6)));
+  const MapIndices indices(make(box(0, 0, 10, 6)));
   const Vec2 c{5.0, 3.0};
   const double R = 1.0, sigma = 2.0, rbar = 0.5;
   ExploredSet explored(indices.map());
@@ -135,7 +129,7 @@ TEST(Hessian, RobotRightAfterItsFirstSensingSitsOnAMaximum) {
 // pull to either frontier grows as the robot approaches it (negative along x) while the walls
 // truncating the disk push the centroid back to the middle (positive along y): a saddle.
 TEST(Hessian, MidpointBetweenTwoFrontiersInANarrowCorridorIsASaddle) {
-  const MapIndices indices(make_map(box(-1, 0, 5, 0.6)));
+  const MapIndices indices(make(box(-1, 0, 5, 0.6)));
   const std::vector<Polyline> frontier{{{0.0, 0.0}, {0.0, 0.6}}, {{4.0, 0.0}, {4.0, 0.6}}};
   const auto explored = [](Vec2 q) { return q.x >= 0.0 && q.x <= 4.0; };
   const WorldSnapshot snapshot(indices, frontier, explored, {{2.0, 0.3}});
@@ -149,7 +143,7 @@ TEST(Hessian, MidpointBetweenTwoFrontiersInANarrowCorridorIsASaddle) {
 }
 
 TEST(Hessian, NextToAWallTheDifferenceIsOneSided) {
-  const MapIndices indices(make_map(box(0, 0, 2, 2)));
+  const MapIndices indices(make(box(0, 0, 2, 2)));
   const WorldSnapshot snapshot(indices, {}, [](Vec2) { return true; }, {{1.0, 1.0}});
   const WorldView view(snapshot, {{1.0, 1.0}});
   const HessianProbe probe(StrategyType::kCoverageCover, centroidal_parameters());
