@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "dcv/analysis/lyapunov.h"
 #include "dcv/integrators/run_exploration.h"
@@ -22,6 +23,17 @@ RunConfig coverage_config() {
   c.time = TimeMode::kContinuous;
   c.start = {{2.0, 2.0}, {4.0, 2.5}, {3.0, 4.0}};
   c.t_max = 12;
+  c.record_mapping_log = true;
+  return c;
+}
+
+/// One centroidal explorer from `start` on library map `name`, its mapping log recorded.
+RunConfig single_explorer(const std::string& name, Vec2 start, double t_max) {
+  RunConfig c;
+  c.map = name;
+  c.sagitta = 0.05;
+  c.start = {start};
+  c.t_max = t_max;
   c.record_mapping_log = true;
   return c;
 }
@@ -94,12 +106,7 @@ TEST(Lyapunov, SingleExplorerInAConvexRoomDescendsH41BetweenMappingUpdates) {
   // Theorem 4.3's setting with one robot (no Voronoi neighbours): H_discover (4.1) with its
   // r̄² term never rises along the flow; mapping updates make it jump.
   const MapIndices indices(test::library_map("convex_15x10"));
-  RunConfig c;
-  c.map = "convex_15x10";
-  c.sagitta = 0.05;
-  c.start = {{2.0, 2.0}};
-  c.t_max = 10;
-  c.record_mapping_log = true;
+  const RunConfig c = single_explorer("convex_15x10", {2.0, 2.0}, 10);
   const std::vector<MappingLogEntry> log = run_exploration(c, indices, c.start).trace.mapping_log;
   const LyapunovReport r = analyse_lyapunov(c, indices, log);
   EXPECT_NE(r.objective.find("(4.1)"), std::string::npos) << r.objective;
@@ -117,24 +124,13 @@ TEST(Lyapunov, RefusesALogWithoutAnInterval) {
   EXPECT_THROW(analyse_lyapunov(c, indices, log), std::invalid_argument);
 }
 
-}  // namespace
-}  // namespace dcv
-
-namespace dcv {
-namespace {
-
 TEST(Lyapunov, Objective422RisesAlongItsOwnGradientFlowAndTheCompletedObjectiveDoesNot) {
   // One explorer in four rooms (nonconvex: (4.22) and (4.23)), far from walls and without
   // neighbours: (4.22) omits the r̄-circle's boundary term of its own derivative, so it rises
   // along the law's flow in every interval; with the r̄²·A_φ term of (4.1) (the completed
   // objective) it never does (docs/analysis.md, finding 1).
   const MapIndices indices(test::library_map("four_rooms_15x10"));
-  RunConfig c;
-  c.map = "four_rooms_15x10";
-  c.sagitta = 0.05;
-  c.start = {{3.0, 2.5}};
-  c.t_max = 8;
-  c.record_mapping_log = true;
+  const RunConfig c = single_explorer("four_rooms_15x10", {3.0, 2.5}, 8);
   const std::vector<MappingLogEntry> log = run_exploration(c, indices, c.start).trace.mapping_log;
   const LyapunovReport r = analyse_lyapunov(c, indices, log);
   EXPECT_NE(r.objective.find("(4.22)"), std::string::npos) << r.objective;
