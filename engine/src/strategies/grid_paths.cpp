@@ -19,14 +19,16 @@ constexpr std::array<std::pair<int, int>, 8> kNeighbours{{
 
 }  // namespace
 
-GridPaths::GridPaths(const MapIndices& indices, double cell)
+GridPaths::GridPaths(const MapIndices& indices, double cell, double epsilon)
     : indices_(&indices), grid_(GridExtent::of(indices.map(), cell, "GridPaths")) {
   const std::size_t n = grid_.size();
   free_.assign(n, 0);
   moves_.assign(n, 0);
   for (long r = grid_.row0; r < grid_.row0 + grid_.rows; ++r) {
     for (long c = grid_.column0; c < grid_.column0 + grid_.columns; ++c) {
-      free_[grid_.index(r, c)] = indices.contracted().locate(grid_.centre(r, c)) == Side::kInside;
+      const Vec2 centre = grid_.centre(r, c);
+      free_[grid_.index(r, c)] = indices.contracted().locate(centre) == Side::kInside &&
+                                 (epsilon == 0.0 || indices.contracted().boundary_distance(centre) >= epsilon);
     }
   }
   for (long r = grid_.row0; r < grid_.row0 + grid_.rows; ++r) {

@@ -26,7 +26,7 @@ MinDistStrategy::~MinDistStrategy() = default;
 const GridPaths& MinDistStrategy::grid(const MapIndices& indices) const {
   const std::lock_guard<std::mutex> lock(grid_mutex_);
   if (!grid_ || grid_indices_ != &indices) {
-    grid_ = std::make_unique<GridPaths>(indices, parameters_.frontier_cell);
+    grid_ = std::make_unique<GridPaths>(indices, parameters_.frontier_cell, parameters_.epsilon);
     grid_indices_ = &indices;
   }
   return *grid_;

@@ -122,6 +122,16 @@ TEST(GridPaths, OctileLengthsAndTheFirstCellInAnEmptyRoom) {
   EXPECT_NEAR(own.length, distance({0.12, 0.15}, {0.1, 0.1}), 1e-12);
 }
 
+// With ε the free cells are those whose centres lie in Q_ε: in the 1 m room with ε = 0.15
+// the ring of cells along the walls (centres 0.1 m from a wall) is not free, 3 × 3 are.
+TEST(GridPaths, FreeCellsLieInQEpsilon) {
+  PolygonMap room;
+  room.boundary = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const MapIndices indices(room);
+  EXPECT_EQ(GridPaths(indices, 0.2, 0.15).free_cells(), 9u);
+  EXPECT_EQ(GridPaths(indices, 0.2, 0.05).free_cells(), 25u);
+}
+
 // Around the walls of four rooms the grid path is never shorter than d_g and at most the
 // octile detour (≤ 1.0824·d_g, the worst ratio at 22.5°) plus the cells at its two ends.
 TEST(GridPaths, ThroughTheDoorwaysOfFourRoomsNoShorterThanTheGeodesic) {

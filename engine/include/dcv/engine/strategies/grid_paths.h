@@ -2,7 +2,8 @@
 /// \file
 /// Shortest paths on the grid of the thesis's simulator (results/chapter5/README.md,
 /// "MinDist on a grid"): the free cells of an axis-aligned grid of cell size h anchored at
-/// the origin (a cell is free when its centre lies strictly inside Q), 8-connected —
+/// the origin (a cell is free when its centre lies in Q_ε: strictly inside Q, at least ε from
+/// every wall — the robots' state space), 8-connected —
 /// neighbours whose centres see each other (the segment stays in Q), diagonal moves only
 /// between cells whose two orthogonal neighbours are free too — with step costs h and h·√2
 /// (the octile metric a grid planner's wavefront computes). Built once per map and cell
@@ -21,7 +22,7 @@ namespace dcv {
 class GridPaths {
  public:
   /// \throws std::invalid_argument for cell ≤ 0 or a grid of more than 4·10⁶ cells.
-  GridPaths(const MapIndices& indices, double cell);
+  GridPaths(const MapIndices& indices, double cell, double epsilon = 0.0);
 
   struct Path {
     double length = std::numeric_limits<double>::infinity();  ///< +∞: no frontier cell reached
