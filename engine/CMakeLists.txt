@@ -20,6 +20,7 @@ add_library(dcv_engine
   src/geodesic/point_visibility.cpp
   src/geodesic/geodesic_map.cpp
   src/geodesic/geodesic_segment_field.cpp
+  src/geodesic/arc_runs.cpp
   src/geodesic/voronoi_convex.cpp
   src/geodesic/voronoi_geodesic.cpp
   src/geodesic/voronoi_cells.cpp

@@ -49,6 +49,7 @@ dcv_add_test_suite(dcv_engine_tests LABEL unit TIMEOUT 120
     engine/visibility/visibility_test.cpp
     engine/visibility/contracted_visibility_test.cpp
     engine/geodesic/geodesic_test.cpp
+    engine/geodesic/arc_runs_test.cpp
     engine/geodesic/voronoi_test.cpp
     engine/explored/explored_set_test.cpp
     engine/explored/explored_set_union_test.cpp

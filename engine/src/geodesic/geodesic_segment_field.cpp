@@ -349,6 +349,7 @@ SegmentDistanceField::Near SegmentDistanceField::near(Vec2 center, double radius
     n.candidates_.push_back(seg);
     n.lower_.push_back(l - kMargin);
   }
+  n.arcs_ = ArcRuns(segments_, n.candidates_, n.lower_);
   return n;
 }
 
@@ -357,19 +358,12 @@ double SegmentDistanceField::Near::distance(Vec2 q) const {
   if (candidates_.empty() || !(delta <= radius_)) return field_->distance(q);
   // The Euclidean-nearest candidate by squared length (√ is monotone: the same minimum).
   // lower_[k] = |c − σ_k| − margin bounds |q − σ_k| + δ from below, up to rounding far
-  // below the margin (see near()), so the scan may stop once lower_[k] − δ exceeds √best.
-  double best = kInf;
-  Vec2 point{};
-  int segment = -1;
-  for (std::size_t k = 0; k < candidates_.size(); ++k) {
-    const double gap = lower_[k] - delta;
-    if (gap > 0.0 && gap * gap > best) break;
-    const int seg = candidates_[k];
-    const Vec2 y = nearest_on_segment(q, field_->segments_[seg].a, field_->segments_[seg].b);
-    const double dx = q.x - y.x, dy = q.y - y.y;
-    const double l2 = dx * dx + dy * dy;
-    if (l2 < best) best = l2, point = y, segment = seg;
-  }
+  // below the margin (see near()), so candidates with lower_[k] − δ above √best are not
+  // opened; the chords of one circle are searched by angle (arc_runs.h).
+  const ArcRuns::Nearest nearest = arcs_.nearest(q, delta);
+  const double best = nearest.squared;
+  const Vec2 point = nearest.point;
+  const int segment = nearest.segment;
   // Both ends in the wall-free disk: visible, the answer of from_nearest's fast path.
   if (segment >= 0 && delta < clear_ && length(point, center_) < clear_) return std::sqrt(best);
   if (segment < 0) return field_->from_nearest(q, Straight{std::sqrt(best), point, segment}).distance;

@@ -17,15 +17,11 @@
 #include <memory>
 #include <vector>
 
+#include "dcv/engine/geodesic/arc_runs.h"
+#include "dcv/engine/geodesic/segment2.h"
 #include "dcv/maps/polygon_map.h"
 
 namespace dcv {
-
-/// A plain segment [a, b] (a frontier piece); a == b is a point.
-struct Segment2 {
-  Vec2 a;
-  Vec2 b;
-};
 
 class GeodesicMap {
  public:
@@ -135,6 +131,8 @@ class SegmentDistanceField {
    public:
     double distance(Vec2 q) const;
     std::size_t candidate_count() const { return candidates_.size(); }
+    /// Candidates grouped into arcs of one circle (the rest are scanned one by one).
+    std::size_t chords_in_arcs() const { return arcs_.chords_in_runs(); }
 
    private:
     friend class SegmentDistanceField;
@@ -143,6 +141,8 @@ class SegmentDistanceField {
     double radius_ = 0.0;
     std::vector<int> candidates_;  ///< nearest to center_ first
     std::vector<double> lower_;    ///< per candidate: its distance to center_ − a margin
+    /// The candidates for the Euclidean-nearest scan, chords of one circle grouped by angle.
+    ArcRuns arcs_;
     double clear_ = 0.0;           ///< the open disk B(center_, clear_) holds no wall
     /// Every segment not among the candidates is farther than this from center_.
     double outside_ = 0.0;
