@@ -163,23 +163,25 @@ ArcRuns::ArcRuns(const std::vector<Segment2>& segments, const std::vector<int>& 
   });
 }
 
-void ArcRuns::try_segment(int segment, Vec2 q, Nearest& best) const {
+ArcRuns::Nearest ArcRuns::point_of(int segment, Vec2 q) const {
   const Segment2& s = (*segments_)[segment];
   const Vec2 y = nearest_on_segment(q, s.a, s.b);
-  const double l2 = squared(q - y);
-  if (l2 < best.squared) best = {l2, y, segment};
+  return {squared(q - y), y, segment};
 }
 
-void ArcRuns::scan_run(const Run& run, Vec2 q, Nearest& best) const {
+/// Visits the chords of `run` that may lie within √limit() of q (limit() read again after
+/// every visit, so a visitor may lower it), from the chord at q's angle outwards.
+template <class Visit, class Limit>
+void ArcRuns::scan_run(const Run& run, Vec2 q, Visit&& visit, Limit&& limit) const {
   const double* psi = psi_.data() + run.first_vertex;
   const Vec2* on_circle = on_circle_.data() + run.first_vertex;
   const int* chord = chord_.data() + run.first_chord;
   const int m = run.chords;
   // Every chord at angle ψ_k or beyond (away from q's angle) is at least
-  // |q − on_circle[k]| − slack from q: stop there once that cannot beat the best.
+  // |q − on_circle[k]| − slack from q: stop there once that reaches the limit.
   const auto beyond = [&](int k) {
     const double bound = norm(q - on_circle[k]) - run.slack;
-    return bound > 0.0 && bound * bound >= best.squared;
+    return bound > 0.0 && bound * bound >= limit();
   };
   const Vec2 w = q - run.center;
   const double psi_q = pseudo_angle(run.ref, w);
@@ -190,14 +192,14 @@ void ArcRuns::scan_run(const Run& run, Vec2 q, Nearest& best) const {
   // Outward from the chord at q's angle (chord k's vertex nearest in angle: k going up,
   // k + 1 going down).
   const auto up_from = [&](int j) {
-    for (int k = j; k < m && !beyond(k); ++k) try_segment(chord[k], q, best);
+    for (int k = j; k < m && !beyond(k); ++k) visit(chord[k]);
   };
   const auto down_from = [&](int j) {
-    for (int k = j; k >= 0 && !beyond(k + 1); --k) try_segment(chord[k], q, best);
+    for (int k = j; k >= 0 && !beyond(k + 1); --k) visit(chord[k]);
   };
   if (psi_q >= psi[0] && psi_q <= psi[m]) {
     const int j = chord_at(psi_q);
-    try_segment(chord[j], q, best);
+    visit(chord[j]);
     up_from(j + 1);
     down_from(j - 1);
     return;
@@ -207,8 +209,15 @@ void ArcRuns::scan_run(const Run& run, Vec2 q, Nearest& best) const {
   const double antipode = pseudo_angle(run.ref, Vec2{} - w);
   if (antipode >= psi[0] && antipode <= psi[m]) {
     const int j = chord_at(antipode);
-    for (int k = 0; k <= j && !beyond(k); ++k) try_segment(chord[k], q, best);
-    for (int k = m - 1; k >= j && !beyond(k + 1); --k) try_segment(chord[k], q, best);
+    // Chord j holds the antipode: the upward scan bounds its part before it, the
+    // downward scan its part after it; it is visited once.
+    int k = 0;
+    for (; k <= j && !beyond(k); ++k) visit(chord[k]);
+    const bool j_visited = k > j;
+    for (k = m - 1; k >= j && !beyond(k + 1); --k) {
+      if (k == j && j_visited) break;
+      visit(chord[k]);
+    }
     return;
   }
   // The end nearer in angle to q has the larger cosine with w (the span is below π).
@@ -219,18 +228,42 @@ void ArcRuns::scan_run(const Run& run, Vec2 q, Nearest& best) const {
   }
 }
 
-ArcRuns::Nearest ArcRuns::nearest(Vec2 q, double delta) const {
-  Nearest best;
+/// Every item that may hold a point within √limit() of q, least lower bound first.
+template <class Visit, class Limit>
+void ArcRuns::scan(Vec2 q, double delta, Visit&& visit, Limit&& limit) const {
   for (const Item& item : items_) {
     const double gap = item.lower - delta;
-    if (gap > 0.0 && gap * gap > best.squared) break;
+    if (gap > 0.0 && gap * gap > limit()) break;
     if (item.run >= 0) {
-      scan_run(runs_[static_cast<std::size_t>(item.run)], q, best);
+      scan_run(runs_[static_cast<std::size_t>(item.run)], q, visit, limit);
     } else {
-      try_segment(item.segment, q, best);
+      visit(item.segment);
     }
   }
+}
+
+ArcRuns::Nearest ArcRuns::nearest(Vec2 q, double delta) const {
+  Nearest best;
+  scan(
+      q, delta,
+      [&](int segment) {
+        const Nearest n = point_of(segment, q);
+        if (n.squared < best.squared) best = n;
+      },
+      [&] { return best.squared; });
   return best;
+}
+
+void ArcRuns::within(Vec2 q, double delta, double limit, std::vector<Nearest>& out) const {
+  out.clear();
+  const double limit2 = limit * limit;
+  scan(
+      q, delta,
+      [&](int segment) {
+        const Nearest n = point_of(segment, q);
+        if (n.squared < limit2) out.push_back(n);
+      },
+      [&] { return limit2; });
 }
 
 }  // namespace dcv

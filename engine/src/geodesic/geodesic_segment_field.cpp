@@ -373,67 +373,61 @@ double SegmentDistanceField::Near::distance(Vec2 q) const {
 }
 
 double SegmentDistanceField::Near::hidden_distance(Vec2 q, double delta) const {
-  // The candidates of query()'s search, cheapest first: straight connections to the
-  // candidates' nearest points (and, when one is hidden, its endpoints), the reflex vertices
-  // (D(v) + |q − v|), a cursor standing for the candidates not yet opened (lower_[k] − δ
-  // bounds them all: the list is sorted), and a sentinel for every segment not in the list
-  // (farther than outside_ − δ). The first accepted candidate is the answer, as in query();
-  // if the sentinel comes first the answer may lie beyond the list and query() decides.
-  enum Kind : int { kCursor, kNearestPoint, kEndpoint, kNode, kSentinel };
-  struct Item {
-    double length;
-    Vec2 point;
-    int kind;
-    int index;  // candidate position (cursor), segment (points) or reflex vertex (node)
-  };
-  const auto later = [](const Item& a, const Item& b) { return a.length > b.length; };
+  // query()'s search, in two passes with the same answer: the cheapest accepted connection
+  // via a reflex vertex (D(v) + |q − v|, v tangent and visible), then the straight
+  // connections shorter than it — the candidates' nearest points and, where one is hidden,
+  // the candidate's endpoints — cheapest first, the first visible one ending the search.
+  // Every segment outside the candidate list is farther than outside_ − δ: an answer not
+  // below that is left to query(), which searches every segment.
   const SegmentDistanceField& f = *field_;
   const GeodesicMap::Impl& m = f.map_->impl();
   // Many reflex vertices (an obstacle field): query()'s vertex hierarchy opens fewer.
   if (f.node_order_.size() > kDirectNodes) return f.distance(q);
-  thread_local std::vector<Item> heap;
-  heap.clear();
-  heap.push_back({lower_[0] - delta, {}, kCursor, 0});
-  heap.push_back({outside_ - delta, {}, kSentinel, -1});
-  for (const int v : f.node_order_) {
-    heap.push_back({f.node_distance_[v] + length(q, m.nodes[v]), m.nodes[v], kNode, v});
-  }
-  std::make_heap(heap.begin(), heap.end(), later);
-  const auto push = [&](const Item& it) {
-    heap.push_back(it);
-    std::push_heap(heap.begin(), heap.end(), later);
-  };
-  while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), later);
-    const Item it = heap.back();
-    heap.pop_back();
-    switch (it.kind) {
-      case kCursor: {
-        const auto k = static_cast<std::size_t>(it.index);
-        const Segment2& sg = f.segments_[candidates_[k]];
-        const Vec2 y = nearest_on_segment(q, sg.a, sg.b);
-        push({length(q, y), y, kNearestPoint, candidates_[k]});
-        if (k + 1 < candidates_.size()) push({lower_[k + 1] - delta, {}, kCursor, it.index + 1});
-        break;
-      }
-      case kNearestPoint:
-      case kEndpoint:
-        if (m.vis.visible(q, it.point)) return it.length;
-        if (it.kind == kNearestPoint) {
-          for (const Vec2 end : {f.segments_[it.index].a, f.segments_[it.index].b}) {
-            if (end == it.point) continue;
-            push({length(q, end), end, kEndpoint, it.index});
-          }
-        }
-        break;
-      case kNode:
-        if (m.tangent(it.index, q) && m.vis.visible(q, it.point)) return it.length;
-        break;
-      default:  // kSentinel
-        return f.distance(q);
+  const double outside = outside_ - delta;
+  thread_local std::vector<std::pair<double, int>> nodes;
+  nodes.clear();
+  for (const int v : f.node_order_) nodes.push_back({f.node_distance_[v] + length(q, m.nodes[v]), v});
+  std::sort(nodes.begin(), nodes.end());
+  double best = kInf;
+  for (const auto& [l, v] : nodes) {
+    if (!(l < outside)) break;
+    if (m.tangent(v, q) && m.vis.visible(q, m.nodes[v])) {
+      best = l;
+      break;
     }
   }
-  return f.distance(q);
+  struct Straight {
+    double length;
+    Vec2 point;
+    int segment;  ///< ≥ 0: a nearest point, whose failure brings in the segment's endpoints
+  };
+  const auto later = [](const Straight& a, const Straight& b) { return a.length > b.length; };
+  thread_local std::vector<ArcRuns::Nearest> near_points;
+  thread_local std::vector<Straight> heap;
+  arcs_.within(q, delta, std::min(best, outside), near_points);
+  heap.clear();
+  for (const ArcRuns::Nearest& n : near_points) heap.push_back({std::sqrt(n.squared), n.point, n.segment});
+  std::make_heap(heap.begin(), heap.end(), later);
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const Straight it = heap.back();
+    heap.pop_back();
+    if (!(it.length < best)) break;
+    if (m.vis.visible(q, it.point)) {
+      best = it.length;
+      break;
+    }
+    if (it.segment < 0) continue;
+    for (const Vec2 end : {f.segments_[it.segment].a, f.segments_[it.segment].b}) {
+      if (end == it.point) continue;
+      const double l = length(q, end);
+      if (l < best) {
+        heap.push_back({l, end, -1});
+        std::push_heap(heap.begin(), heap.end(), later);
+      }
+    }
+  }
+  return best < outside ? best : f.distance(q);
 }
 
 }  // namespace dcv

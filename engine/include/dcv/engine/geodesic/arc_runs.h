@@ -41,6 +41,9 @@ class ArcRuns {
   /// The nearest candidate point to q, for q at distance `delta` from the centre (an item
   /// whose lower bound less delta exceeds the best distance found is not opened).
   Nearest nearest(Vec2 q, double delta) const;
+  /// Every candidate whose nearest point to q is closer than `limit` (strictly), with that
+  /// point, in no particular order, into `out` (cleared first).
+  void within(Vec2 q, double delta, double limit, std::vector<Nearest>& out) const;
 
   std::size_t run_count() const { return runs_.size(); }
   /// Chords inside runs (the rest of the candidates are scanned one by one).
@@ -60,8 +63,11 @@ class ArcRuns {
     int run;      ///< ≥ 0: a run
     int segment;  ///< a single segment when run < 0
   };
-  void scan_run(const Run& run, Vec2 q, Nearest& best) const;
-  void try_segment(int segment, Vec2 q, Nearest& best) const;
+  Nearest point_of(int segment, Vec2 q) const;
+  template <class Visit, class Limit>
+  void scan(Vec2 q, double delta, Visit&& visit, Limit&& limit) const;
+  template <class Visit, class Limit>
+  void scan_run(const Run& run, Vec2 q, Visit&& visit, Limit&& limit) const;
 
   const std::vector<Segment2>* segments_ = nullptr;
   std::vector<Item> items_;      ///< by lower bound, least first
