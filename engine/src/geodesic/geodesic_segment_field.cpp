@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <tuple>
 
 #include "geodesic/geodesic_impl.h"
@@ -177,8 +178,7 @@ SegmentDistance SegmentDistanceField::nearest_accepted(Vec2 x, bool with_nodes,
 }
 
 SegmentDistanceField::SegmentDistanceField(const GeodesicMap& map, std::vector<Segment2> segments)
-    : map_(&map), segments_(std::move(segments)) {
-  const GeodesicMap::Impl& m = map.impl();
+    : map_(&map), segments_(std::move(segments)), via_built_(std::make_unique<std::once_flag>()) {
   order_.resize(segments_.size());
   for (std::size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<int>(k);
   if (!segments_.empty()) {
@@ -192,6 +192,17 @@ SegmentDistanceField::SegmentDistanceField(const GeodesicMap& map, std::vector<S
         },
         [&](int i) { return segments_[i].a + segments_[i].b; });
   }
+}
+
+void SegmentDistanceField::ensure_via() const {
+  std::call_once(*via_built_, [this] { build_via(); });
+}
+
+/// D(v) and the hierarchy over the vertices with finite D(v): needed only by queries
+/// whose Euclidean-nearest point is hidden, so built on the first of them (a share field
+/// is rebuilt at every mapping update, and many are never asked such a query).
+void SegmentDistanceField::build_via() const {
+  const GeodesicMap::Impl& m = map_->impl();
   // D(v) = min_w d(v, w) + init(w) over the reflex vertices w, init(w) the shortest visible
   // straight connection from w to a segment that leaves w tangentially (a path that bends at
   // w does so). Most of the cost is init(w) (visibility tests of long segments), so it is
@@ -302,6 +313,7 @@ SegmentDistance SegmentDistanceField::from_nearest(Vec2 q, const Straight& neare
   if (m.vis.visible(q, nearest.point)) {
     return {nearest.length, nearest.point, nearest.point, nearest.segment};
   }
+  ensure_via();
   return nearest_accepted(q, true, [&](Vec2 point, int node) {
     if (node >= 0) return m.tangent(node, q) && m.vis.visible(q, point);
     return m.vis.visible(q, point);
@@ -381,6 +393,7 @@ double SegmentDistanceField::Near::hidden_distance(Vec2 q, double delta) const {
   // below that is left to query(), which searches every segment.
   const SegmentDistanceField& f = *field_;
   const GeodesicMap::Impl& m = f.map_->impl();
+  f.ensure_via();
   // Many reflex vertices (an obstacle field): query()'s vertex hierarchy opens fewer.
   if (f.node_order_.size() > kDirectNodes) return f.distance(q);
   const double outside = outside_ - delta;

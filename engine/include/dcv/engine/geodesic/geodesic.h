@@ -15,6 +15,7 @@
 
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "dcv/engine/geodesic/arc_runs.h"
@@ -186,12 +187,16 @@ class SegmentDistanceField {
   /// node_order_[first, first + count)), with the least D(v) of each box: min D + |x − box|
   /// bounds every via-vertex candidate in the box from below, so a query opens only the
   /// boxes that can hold its answer.
-  std::vector<BoxNode> node_boxes_;        ///< node_boxes_[0] is the root (empty if none)
-  std::vector<double> node_box_distance_;  ///< per node box: the least D(v) inside
-  std::vector<int> node_order_;            ///< reflex vertices with finite D(v), in leaf order
-  std::vector<double> node_distance_;  ///< D(v) per reflex vertex
-  std::vector<Vec2> node_target_;      ///< nearest segment point reached from v
-  std::vector<int> node_segment_;      ///< its segment index
+  /// They are built on the first query that needs them (ensure_via).
+  mutable std::vector<BoxNode> node_boxes_;        ///< node_boxes_[0] is the root (empty if none)
+  mutable std::vector<double> node_box_distance_;  ///< per node box: the least D(v) inside
+  mutable std::vector<int> node_order_;    ///< reflex vertices with finite D(v), in leaf order
+  mutable std::vector<double> node_distance_;  ///< D(v) per reflex vertex
+  mutable std::vector<Vec2> node_target_;      ///< nearest segment point reached from v
+  mutable std::vector<int> node_segment_;      ///< its segment index
+  std::unique_ptr<std::once_flag> via_built_;
+  void ensure_via() const;
+  void build_via() const;
 };
 
 }  // namespace dcv
