@@ -1,7 +1,5 @@
 #include "geodesic/point_visibility.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -15,21 +13,29 @@
 namespace dcv {
 namespace {
 
-using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
-using EPoint = Epick::Point_2;
-
-EPoint ep(Vec2 v) { return EPoint(v.x, v.y); }
-
 /// Exact sign of cross(b − a, c − a): +1 left turn, −1 right turn, 0 collinear.
 int orient(Vec2 a, Vec2 b, Vec2 c) { return static_cast<int>(exact_orientation(a, b, c)); }
 
+// For collinear points the order along their line is that of the x-coordinates, or of
+// the y-coordinates on a vertical line: comparisons of the input doubles, exact (CGAL's
+// collinear_are_(strictly_)ordered_along_line compare the same way, behind a
+// rounding-mode switch that cost more than the comparisons).
+
 /// x lies strictly between a and b, given that a, x, b are collinear.
 bool strictly_between(Vec2 a, Vec2 x, Vec2 b) {
-  return CGAL::collinear_are_strictly_ordered_along_line(ep(a), ep(x), ep(b));
+  if (a.x < x.x) return x.x < b.x;
+  if (x.x < a.x) return b.x < x.x;
+  if (a.y < x.y) return x.y < b.y;
+  if (x.y < a.y) return b.y < x.y;
+  return false;  // x == a
 }
 /// x lies on the closed segment [a, b], given that a, x, b are collinear.
 bool between(Vec2 a, Vec2 x, Vec2 b) {
-  return CGAL::collinear_are_ordered_along_line(ep(a), ep(x), ep(b));
+  if (a.x < x.x) return !(b.x < x.x);
+  if (x.x < a.x) return !(x.x < b.x);
+  if (a.y < x.y) return !(b.y < x.y);
+  if (x.y < a.y) return !(x.y < b.y);
+  return true;  // x == a
 }
 
 }  // namespace
