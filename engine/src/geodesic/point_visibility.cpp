@@ -166,10 +166,18 @@ bool SegmentVisibility::visible(Vec2 p, Vec2 q) const {
     std::fill(stamp.begin(), stamp.end(), 0);
     generation = 1;
   }
+  const Vec2 box_lo{std::min(p.x, q.x), std::min(p.y, q.y)};
+  const Vec2 box_hi{std::max(p.x, q.x), std::max(p.y, q.y)};
   const auto blocks = [&](int e) {
     if (stamp[e] == generation) return false;  // tested already in this query
     stamp[e] = generation;
     const Vec2 a = vertices_[e].p, b = vertices_[vertices_[e].next].p;
+    // Disjoint bounding boxes: the closed segments cannot meet (comparisons of the input
+    // coordinates, exact). Most edges binned near [p, q] are rejected here.
+    if (std::max(a.x, b.x) < box_lo.x || std::min(a.x, b.x) > box_hi.x ||
+        std::max(a.y, b.y) < box_lo.y || std::min(a.y, b.y) > box_hi.y) {
+      return false;
+    }
     const int o1 = orient(p, q, a), o2 = orient(p, q, b);
     if (o1 == o2 && o1 != 0) return false;  // edge strictly on one side of the line pq
     const int o3 = orient(a, b, p), o4 = orient(a, b, q);
