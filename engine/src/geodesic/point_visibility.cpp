@@ -13,6 +13,9 @@
 namespace dcv {
 namespace {
 
+/// Up to this many boundary edges visible() tests them all instead of walking its grid.
+constexpr std::size_t kScanAllEdges = 64;
+
 /// Exact sign of cross(b − a, c − a): +1 left turn, −1 right turn, 0 collinear.
 int orient(Vec2 a, Vec2 b, Vec2 c) { return static_cast<int>(exact_orientation(a, b, c)); }
 
@@ -201,6 +204,16 @@ bool SegmentVisibility::visible(Vec2 p, Vec2 q) const {
   if (last_map == id_ && blocks(last_blocker)) return false;
   bool blocked = false;
   int blocker = -1;
+  if (vertices_.size() <= kScanAllEdges) {
+    // A small map: every edge, each rejected by its bounding box in a few comparisons,
+    // costs less than walking the grid.
+    for (int e = 0; !blocked && e < static_cast<int>(vertices_.size()); ++e) {
+      blocked = blocks(e);
+      if (blocked) blocker = e;
+    }
+    if (blocked) last_map = id_, last_blocker = blocker;
+    return !blocked;
+  }
   for_cells_along(p, q, 0, [&](int cell) {
     for (int k = cell_start_[cell]; !blocked && k < cell_start_[cell + 1]; ++k) {
       blocked = blocks(cell_edges_[k]);
