@@ -24,7 +24,7 @@ constexpr double kSlackPerChord = 0.1;
 /// Angular width of a run below π: the distance from q to the circle point at angle ψ is
 /// monotone in the angle between ψ and q's angle only up to π.
 constexpr double kMaxSpan = 0.9 * std::numbers::pi;
-/// A fitted circle larger than this (metres) is a straight chain: left to the plain scan.
+/// A fitted circle larger than this (metres) is a straight chain: fitted by a line.
 constexpr double kMaxRadius = 1e4;
 
 double squared(Vec2 v) { return dot(v, v); }
@@ -43,23 +43,48 @@ double pseudo_angle(Vec2 ref, Vec2 v) {
 /// A run fitted to the vertices v[first, first + chords] of a chain: its circle, slack and
 /// vertex angles in chain order. nullopt if the chain does not follow one circle closely.
 struct Fit {
-  Vec2 center;
+  Vec2 center;  ///< a line: its origin
   double slack;
-  Vec2 ref;
-  std::vector<double> psi;
+  Vec2 ref;     ///< a line: its unit direction
+  std::vector<double> psi;  ///< a line: the parameters of the vertices along it
   bool increasing;
+  bool line = false;
 };
+
+/// A run along a straight line through the first and last vertex (a chain whose circle
+/// would be too large): the vertices' parameters along it must increase strictly, and
+/// every chord point lies within `slack` of the line, at the parameter of its foot point.
+std::optional<Fit> fit_line(const std::vector<Vec2>& v, int first, int chords) {
+  const Vec2 a = v[first], c = v[first + chords];
+  const double l = norm(c - a);
+  if (!(l > 0.0)) return std::nullopt;
+  Fit fit{a, 0.0, (1.0 / l) * (c - a), {}, true, true};
+  fit.psi.reserve(static_cast<std::size_t>(chords) + 1);
+  double off = 0.0, length = 0.0;
+  for (int k = first; k <= first + chords; ++k) {
+    const Vec2 w = v[k] - a;
+    fit.psi.push_back(dot(fit.ref, w));
+    off = std::max(off, std::abs(cross(fit.ref, w)));  // a chord's points: between its ends'
+    if (k > first) {
+      if (!(fit.psi.back() > fit.psi[fit.psi.size() - 2])) return std::nullopt;
+      length += norm(v[k] - v[k - 1]);
+    }
+  }
+  fit.slack = off + kMargin;
+  if (!(fit.slack <= kSlackPerChord * length / chords)) return std::nullopt;
+  return fit;
+}
 
 std::optional<Fit> fit_run(const std::vector<Vec2>& v, int first, int chords) {
   const Vec2 a = v[first], b = v[first + chords / 2], c = v[first + chords];
   // Circumcentre of a, b, c.
   const Vec2 ab = b - a, ac = c - a;
   const double d = 2.0 * cross(ab, ac);
-  if (!(std::abs(d) > 0.0)) return std::nullopt;
+  if (!(std::abs(d) > 0.0)) return fit_line(v, first, chords);
   const double lab = squared(ab), lac = squared(ac);
   const Vec2 center = a + Vec2{(ac.y * lab - ab.y * lac) / d, (ab.x * lac - ac.x * lab) / d};
   const double radius = norm(a - center);
-  if (!(radius < kMaxRadius)) return std::nullopt;
+  if (!(radius < kMaxRadius)) return fit_line(v, first, chords);
   const Vec2 mid = b - center;
   const double mid_length = norm(mid);
   if (!(mid_length > 0.0)) return std::nullopt;
@@ -136,7 +161,7 @@ ArcRuns::ArcRuns(const std::vector<Segment2>& segments, const std::vector<int>& 
         continue;
       }
       Run run{best->center, best->slack, best->ref, static_cast<int>(psi_.size()),
-              static_cast<int>(chord_.size()), best_chords};
+              static_cast<int>(chord_.size()), best_chords, best->line};
       double low = by_index[start + static_cast<std::size_t>(i)].second;
       for (int k = 0; k < best_chords; ++k) {
         low = std::min(low, by_index[start + static_cast<std::size_t>(i + k)].second);
@@ -145,8 +170,11 @@ ArcRuns::ArcRuns(const std::vector<Segment2>& segments, const std::vector<int>& 
       for (int k = 0; k <= best_chords; ++k) {
         const int vk = best->increasing ? i + k : i + best_chords - k;
         const Vec2 w = vertices[vk] - best->center;
-        psi_.push_back(best->psi[static_cast<std::size_t>(vk - i)]);
-        on_circle_.push_back(best->center + (radius / norm(w)) * w);
+        const double psi = best->psi[static_cast<std::size_t>(vk - i)];
+        psi_.push_back(psi);
+        // The vertex moved onto the circle (radially) or onto the line (its foot point).
+        on_circle_.push_back(best->line ? best->center + psi * best->ref
+                                        : best->center + (radius / norm(w)) * w);
       }
       for (int k = 0; k < best_chords; ++k) {
         const int ck = best->increasing ? i + k : i + best_chords - 1 - k;
@@ -184,7 +212,8 @@ void ArcRuns::scan_run(const Run& run, Vec2 q, Visit&& visit, Limit&& limit) con
     return bound > 0.0 && bound * bound >= limit();
   };
   const Vec2 w = q - run.center;
-  const double psi_q = pseudo_angle(run.ref, w);
+  // A line: the distance from q to the line's point at parameter t grows with |t − t_q|.
+  const double psi_q = run.line ? dot(run.ref, w) : pseudo_angle(run.ref, w);
   const auto chord_at = [&](double angle) {
     const auto it = std::upper_bound(psi, psi + m + 1, angle);
     return std::clamp(static_cast<int>(it - psi) - 1, 0, m - 1);
@@ -202,6 +231,14 @@ void ArcRuns::scan_run(const Run& run, Vec2 q, Visit&& visit, Limit&& limit) con
     visit(chord[j]);
     up_from(j + 1);
     down_from(j - 1);
+    return;
+  }
+  if (run.line) {
+    if (psi_q < psi[0]) {
+      up_from(0);
+    } else {
+      down_from(m - 1);
+    }
     return;
   }
   // q's angle outside the run: the angle to q grows from the nearer end, up to q's

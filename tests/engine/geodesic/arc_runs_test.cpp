@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -65,17 +66,25 @@ std::vector<Segment2> two_sensings() {
     s.push_back({{-3.0 + 0.1 * k, -2.5 + 0.05 * (k % 2)}, {-2.9 + 0.1 * k, -2.5 + 0.05 * ((k + 1) % 2)}});
   }
   s.push_back({{0.2, 2.6}, {0.2, 2.6}});                // a point
+  // Straight chains split into pieces: a slanted one (on the lattice) and an axis-parallel
+  // one (exactly collinear).
+  for (int k = 0; k < 20; ++k) {
+    s.push_back({on_lattice({-3.0 + 0.07 * k, 2.0 + 0.03 * k}), on_lattice({-2.93 + 0.07 * k, 2.03 + 0.03 * k})});
+  }
+  for (int k = 0; k < 16; ++k) s.push_back({{2.5, -3.0 + 0.125 * k}, {2.5, -2.875 + 0.125 * k}});
   return s;
 }
 
 TEST(ArcRuns, GroupsTheChordsOfSensingCircles) {
   const Scene s = candidates_about(two_sensings(), {0.3, 0.1});
   const ArcRuns runs(s.segments, s.candidates, s.lower);
-  // The near-closed circle needs at least two runs (each below π), the second arc one.
-  EXPECT_GE(runs.run_count(), 3u);
-  // Nearly all of the 250 arc chords are in runs; the shadow edge, zig-zag and point are not.
-  EXPECT_GE(runs.chords_in_runs(), 240u);
-  EXPECT_LE(runs.chords_in_runs(), 250u);
+  // The near-closed circle needs at least two runs (each below π), the second arc one,
+  // each straight chain one.
+  EXPECT_GE(runs.run_count(), 5u);
+  // Nearly all of the 250 arc chords and the 36 straight pieces are in runs; the shadow
+  // edge, zig-zag and point are not.
+  EXPECT_GE(runs.chords_in_runs(), 276u);
+  EXPECT_LE(runs.chords_in_runs(), 286u);
 }
 
 TEST(ArcRuns, NearestIsTheExactMinimumOverAllCandidates) {
@@ -96,6 +105,28 @@ TEST(ArcRuns, NearestIsTheExactMinimumOverAllCandidates) {
     ++checked;
   }
   EXPECT_EQ(checked, 20000);
+}
+
+TEST(ArcRuns, WithinListsExactlyTheCandidatesCloserThanTheLimit) {
+  const Vec2 center{0.3, 0.1};
+  const Scene s = candidates_about(two_sensings(), center);
+  const ArcRuns runs(s.segments, s.candidates, s.lower);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-3.5, 3.5), l(0.0, 2.0);
+  std::vector<ArcRuns::Nearest> found;
+  for (int k = 0; k < 3000; ++k) {
+    const Vec2 q{u(rng), u(rng)};
+    const double limit = std::sqrt(brute_force(s.segments, q)) + l(rng);
+    runs.within(q, distance(q, center), limit, found);
+    std::vector<int> expected, got;
+    for (int j = 0; j < static_cast<int>(s.segments.size()); ++j) {
+      const Vec2 y = nearest_on_segment(q, s.segments[j].a, s.segments[j].b);
+      if (dot(q - y, q - y) < limit * limit) expected.push_back(j);
+    }
+    for (const ArcRuns::Nearest& n : found) got.push_back(n.segment);
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, expected) << "q = (" << q.x << ", " << q.y << "), limit " << limit;
+  }
 }
 
 TEST(ArcRuns, QueriesAtTheCentresAndOnTheCircles) {

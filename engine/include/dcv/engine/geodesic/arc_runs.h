@@ -57,6 +57,7 @@ class ArcRuns {
     int first_vertex;  ///< psi_/on_circle_ [first_vertex, first_vertex + chords]
     int first_chord;   ///< chord_ [first_chord, first_chord + chords)
     int chords;
+    bool line;  ///< a straight run: center is its origin, ref its direction, psi_ parameters
   };
   struct Item {
     double lower;
@@ -72,8 +73,10 @@ class ArcRuns {
   const std::vector<Segment2>* segments_ = nullptr;
   std::vector<Item> items_;      ///< by lower bound, least first
   std::vector<Run> runs_;
-  std::vector<double> psi_;      ///< run vertices: angle about the centre from ref, increasing
-  std::vector<Vec2> on_circle_;  ///< run vertices moved radially onto the run's circle
+  /// Run vertices: a strictly increasing function of their angle about the centre from
+  /// ref (a line: their parameter along it).
+  std::vector<double> psi_;
+  std::vector<Vec2> on_circle_;  ///< run vertices moved onto the run's circle (or line)
   std::vector<int> chord_;       ///< run chords (segment indices) in order of increasing angle
 };
 
