@@ -93,6 +93,11 @@ SegmentVisibility::SegmentVisibility(const PolygonMap& map) {
   }
   cell_edges_.reserve(cell_start_.back());
   for (const auto& b : bins) cell_edges_.insert(cell_edges_.end(), b.begin(), b.end());
+  edge_boxes_.reserve(vertices_.size());
+  for (const VertexOccurrence& v : vertices_) {
+    const Vec2 a = v.p, b = vertices_[v.next].p;
+    edge_boxes_.push_back({{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}});
+  }
 }
 
 template <class Visit>
@@ -171,16 +176,17 @@ bool SegmentVisibility::visible(Vec2 p, Vec2 q) const {
   }
   const Vec2 box_lo{std::min(p.x, q.x), std::min(p.y, q.y)};
   const Vec2 box_hi{std::max(p.x, q.x), std::max(p.y, q.y)};
+  // Disjoint bounding boxes: the closed segments cannot meet (comparisons of the input
+  // coordinates, exact). Most edges near [p, q] are rejected here.
+  const auto apart = [&](int e) {
+    const EdgeBox& b = edge_boxes_[e];
+    return b.hi.x < box_lo.x || b.lo.x > box_hi.x || b.hi.y < box_lo.y || b.lo.y > box_hi.y;
+  };
   const auto blocks = [&](int e) {
     if (stamp[e] == generation) return false;  // tested already in this query
     stamp[e] = generation;
+    if (apart(e)) return false;
     const Vec2 a = vertices_[e].p, b = vertices_[vertices_[e].next].p;
-    // Disjoint bounding boxes: the closed segments cannot meet (comparisons of the input
-    // coordinates, exact). Most edges binned near [p, q] are rejected here.
-    if (std::max(a.x, b.x) < box_lo.x || std::min(a.x, b.x) > box_hi.x ||
-        std::max(a.y, b.y) < box_lo.y || std::min(a.y, b.y) > box_hi.y) {
-      return false;
-    }
     const int o1 = orient(p, q, a), o2 = orient(p, q, b);
     if (o1 == o2 && o1 != 0) return false;  // edge strictly on one side of the line pq
     const int o3 = orient(a, b, p), o4 = orient(a, b, q);
@@ -208,6 +214,7 @@ bool SegmentVisibility::visible(Vec2 p, Vec2 q) const {
     // A small map: every edge, each rejected by its bounding box in a few comparisons,
     // costs less than walking the grid.
     for (int e = 0; !blocked && e < static_cast<int>(vertices_.size()); ++e) {
+      if (apart(e)) continue;
       blocked = blocks(e);
       if (blocked) blocker = e;
     }

@@ -61,6 +61,11 @@ class SegmentVisibility {
   int nx_ = 1, ny_ = 1;
   std::vector<int> cell_start_;  ///< CSR offsets, size nx*ny + 1
   std::vector<int> cell_edges_;
+  /// Bounding box of edge e (occurrence e to its next), for the first, exact rejection.
+  struct EdgeBox {
+    Vec2 lo, hi;
+  };
+  std::vector<EdgeBox> edge_boxes_;
 };
 
 }  // namespace dcv
