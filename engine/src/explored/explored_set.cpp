@@ -397,6 +397,8 @@ Side ExploredSet::locate(Vec2 q) const {
   return in_u == Side::kOutside ? Side::kOutside : Side::kOnBoundary;
 }
 
+Side ExploredSet::locate_interior(Vec2 q) const { return impl_->tile_at(q).u_locator.locate(q); }
+
 std::vector<ExploredPolygon> ExploredSet::polygons() const {
   const Impl& m = *impl_;
   // S ∩ core per tile, in lattice coordinates, merged by one union (the cores only share

@@ -80,7 +80,17 @@ Command CentroidalDisCoverage::do_command(const WorldView& view, std::size_t i) 
   const StarDomain domain = centroidal_domain(view, i, parameters_.integration_range, parameters_);
   Command c;
   if (parameters_.density == FrontierDensityKind::kGaussian) {
-    const FrontierDensity density(distance, snapshot.explored_predicate(), parameters_.sigma);
+    // A density point inside the wall-free disk lies in the interior of Q: "q ∈ S" skips
+    // the exact point-in-Q test there (the same answer).
+    const Vec2 p = view.position(i);
+    const ExploredPredicate& anywhere = snapshot.explored_predicate();
+    const ExploredPredicate& interior = snapshot.interior_explored_predicate();
+    const double clear2 = clear * clear;
+    const ExploredPredicate is_explored = [&anywhere, &interior, p, clear2](Vec2 q) {
+      const Vec2 d = q - p;
+      return dot(d, d) < clear2 ? interior(q) : anywhere(q);
+    };
+    const FrontierDensity density(distance, is_explored, parameters_.sigma);
     c = centroid_command(domain, density, parameters_.quadrature, view.heading(i));
   } else {
     const NegativeDistanceDensity density(distance);

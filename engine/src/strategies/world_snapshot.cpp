@@ -97,8 +97,12 @@ WorldSnapshot WorldSnapshot::from_explored_set(const MapIndices& indices,
                                                SnapshotOptions options) {
   auto copy = std::make_shared<const ExploredSet>(explored);
   ExploredPredicate predicate = [copy](Vec2 q) { return copy->locate(q) != Side::kOutside; };
-  return WorldSnapshot(indices, copy->frontier(), std::move(predicate), std::move(positions),
-                       options);
+  WorldSnapshot snapshot(indices, copy->frontier(), std::move(predicate), std::move(positions),
+                         options);
+  snapshot.is_explored_interior_ = [copy](Vec2 q) {
+    return copy->locate_interior(q) != Side::kOutside;
+  };
+  return snapshot;
 }
 
 WorldView::WorldView(const WorldSnapshot& snapshot, std::vector<Vec2> positions,

@@ -249,6 +249,30 @@ TEST(ExploredSet, HandBuiltVisibilityPolygonsAroundAnObstacle) {
   EXPECT_EQ(s.locate({5, 3}), Side::kOnBoundary);
 }
 
+TEST(ExploredSet, LocateInteriorAgreesWithLocateInsideQ) {
+  // Two sensed polygons around the obstacle (its shadow triangles unexplored): on a grid of
+  // points in the interior of Q (off walls and obstacle), locate_interior is locate.
+  const PolygonMap map = room_with_obstacle();
+  ExploredSet s(map);
+  s.add({{0, 0}, {10, 0}, {4, 3}, {4, 5}, {10, 8}, {0, 8}});
+  s.add({{0, 0}, {10, 0}, {10, 8}, {0, 8}, {6, 5}, {6, 3}});
+  int inside = 0, outside = 0, boundary = 0;
+  for (int ix = 1; ix < 100; ++ix) {
+    for (int iy = 1; iy < 80; ++iy) {
+      const Vec2 q{0.1 * ix + 0.013, 0.1 * iy + 0.007};
+      if (q.x >= 3.95 && q.x <= 6.05 && q.y >= 2.95 && q.y <= 5.05) continue;  // obstacle
+      const Side side = s.locate(q);
+      ASSERT_EQ(s.locate_interior(q), side) << q.x << ", " << q.y;
+      (side == Side::kInside ? inside : side == Side::kOutside ? outside : boundary)++;
+    }
+  }
+  // Both answers occur (the unexplored shadows), so the agreement is not vacuous.
+  EXPECT_GT(inside, 5000);
+  EXPECT_GT(outside, 50);
+  // The shadow edges' apexes and lattice points aside, exactly on the boundary is rare.
+  EXPECT_LT(boundary, 20);
+}
+
 TEST(ExploredSet, EdgePartlyAlongAWallIsFrontierOnlyOffTheWall) {
   // The top edge y = 3 of this rectangle runs along the obstacle's bottom face for x ∈ [4, 6].
   const PolygonMap map = room_with_obstacle();

@@ -108,6 +108,9 @@ class ExploredSet {
   /// Exact classification of q against S (the density (4.5) is 1 outside S): kOutside if q
   /// is outside Q or not in U; kOnBoundary on the frontier or on an explored wall.
   Side locate(Vec2 q) const;
+  /// locate(q) for a q known to lie in the interior of Q (e.g. inside a wall-free disk
+  /// about a point of Q): the same answer without the exact point-in-Q test.
+  Side locate_interior(Vec2 q) const;
 
   /// The polygons of S = U ∩ Q with holes (for pictures; computed on demand, O(|S|)).
   std::vector<ExploredPolygon> polygons() const;

@@ -90,6 +90,12 @@ class WorldSnapshot {
   const std::vector<Polyline>& frontier() const { return frontier_; }
   bool is_explored(Vec2 q) const { return is_explored_(q); }
   const ExploredPredicate& explored_predicate() const { return is_explored_; }
+  /// The same predicate for a q known to lie in the interior of Q: from_explored_set's
+  /// skips the exact point-in-Q test (ExploredSet::locate_interior); otherwise it is
+  /// explored_predicate().
+  const ExploredPredicate& interior_explored_predicate() const {
+    return is_explored_interior_ ? is_explored_interior_ : is_explored_;
+  }
   /// s̃_i (frozen, see the file comment).
   const FrontierShare& share(std::size_t i) const { return shares_.at(i); }
   /// d_g(·, s̃_i), its nearest point and first waypoint (Remark 4.1); +∞ for an empty share.
@@ -101,6 +107,7 @@ class WorldSnapshot {
   const MapIndices* indices_;
   std::vector<Polyline> frontier_;
   ExploredPredicate is_explored_;
+  ExploredPredicate is_explored_interior_;  ///< empty: is_explored_
   std::vector<Vec2> positions_;
   std::vector<FrontierShare> shares_;
   struct LazyFields;
