@@ -6,6 +6,7 @@
 #include <map>
 #include <queue>
 
+#include "dcv/maps/exact_orientation.h"
 #include "geodesic/geodesic_impl.h"
 
 namespace dcv {
@@ -177,6 +178,32 @@ GeodesicSource::Start GeodesicSource::path_start(Vec2 q) const {
   const GeodesicMap::Impl::Route r = m.route_via_ordered(reach_, first_, by_reach_, q);
   if (r.first < 0) return {kInf, {}};
   return {r.length, m.nodes[r.first]};
+}
+
+bool GeodesicSource::sees_all_of(Vec2 a, Vec2 b) const {
+  const SegmentVisibility& vis = map_->impl().vis;
+  constexpr std::size_t kMaxVertices = 64;  // the vertex scan below is linear
+  if (vis.vertices().size() > kMaxVertices) return false;
+  const Vec2 p = p_;
+  const CGAL::Orientation turn = exact_orientation(p, a, b);
+  if (turn == CGAL::COLLINEAR) return false;
+  const CGAL::Orientation outer = CGAL::opposite(turn);
+  if (!vis.visible(p, a) || !vis.visible(p, b) || !vis.visible(a, b)) return false;
+  // A boundary edge meeting the triangle's interior would cross one of its sides properly
+  // (none is blocked) or end inside the closed triangle: no vertex may lie there.
+  const Vec2 lo{std::min({p.x, a.x, b.x}), std::min({p.y, a.y, b.y})};
+  const Vec2 hi{std::max({p.x, a.x, b.x}), std::max({p.y, a.y, b.y})};
+  for (const VertexOccurrence& v : vis.vertices()) {
+    const Vec2 x = v.p;
+    if (x.x < lo.x || x.x > hi.x || x.y < lo.y || x.y > hi.y) continue;
+    if (x == p || x == a || x == b) continue;
+    // Inside or on the closed triangle: on no side's outer side.
+    if (exact_orientation(p, a, x) != outer && exact_orientation(a, b, x) != outer &&
+        exact_orientation(b, p, x) != outer) {
+      return false;
+    }
+  }
+  return true;
 }
 
 std::vector<Vec2> GeodesicMap::shortest_path(Vec2 p, Vec2 q) const {

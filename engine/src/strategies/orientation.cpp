@@ -31,6 +31,16 @@ class NodeTransform {
   NodeTransform(const GeodesicSource* source, Vec2 p, double epsilon, const MapCorners& corners)
       : source_(source), p_(p), epsilon_(epsilon), corners_(corners) {}
 
+  /// operator() for a q the source is known to see (GeodesicSource::sees_all_of): the
+  /// answer of path_start's visible case, without its visibility test.
+  bool seen(Vec2 q, double& d, double& angle) const {
+    const Vec2 e = q - p_;
+    d = dcv::distance(p_, q);
+    if (!(d > 0) || !(norm(e) > 0)) return false;
+    angle = std::atan2(e.y, e.x);
+    return true;
+  }
+
   bool operator()(Vec2 q, double& d, double& angle) {
     if (!source_) {
       const Vec2 v = q - p_;
@@ -158,12 +168,15 @@ HeadingObjective::HeadingObjective(const WorldView& view, std::size_t i,
     const double len = distance(s.a, s.b);
     const int pieces = std::max(1, static_cast<int>(std::ceil(len / parameters.orientation_node_spacing)));
     const double h = len / pieces;
+    // A segment the robot sees whole (an exact certificate: a few tests instead of one per
+    // node) has its nodes' paths straight.
+    const bool seen = source && source->sees_all_of(s.a, s.b);
     for (int k = 0; k < pieces; ++k) {
       for (std::size_t n = 0; n < kNodes.size(); ++n) {
         const double t = (k + 0.5 * (1.0 + kNodes[n])) / pieces;
         const Vec2 q = s.a + t * (s.b - s.a);
         double d = 0, angle = 0;
-        if (!transform(q, d, angle)) continue;
+        if (!(seen ? transform.seen(q, d, angle) : transform(q, d, angle))) continue;
         const double phi = parameters.prior_density ? parameters.prior_density->value(q) : 1.0;
         weight_.push_back(0.5 * h * kWeights[n] * phi * std::exp(-d * d * inv_two_sigma_sq));
         direction_.push_back(angle);

@@ -49,6 +49,45 @@ TEST(Geodesic, ObstacleFieldMatchesBruteForce) {
   expect_matches_brute_force(make_obstacle_field(30, 30, 6, 6, 6, 3), 1000, 11);
 }
 
+TEST(GeodesicSource, SeesAllOfOnlyWhatItSeesWhole) {
+  // Whenever the certificate holds, every one of 64 points of [a, b] is visible from the
+  // source by the independent brute-force test; it holds often enough to matter, and fails
+  // for a segment a corner of the cross hides in part although its ends are seen.
+  const PolygonMap map = four_rooms();
+  const GeodesicMap geo(map);
+  const Brute brute(map);
+  const auto pts = random_points(brute, 3000, 5);
+  int certified = 0;
+  for (int k = 0; k + 2 < static_cast<int>(pts.size()); k += 3) {
+    const Vec2 p = pts[k], a = pts[k + 1];
+    const Vec2 b = a + 0.2 * (pts[k + 2] - a);  // frontier-chord-like: short
+    if (!GeodesicSource(geo, p).sees_all_of(a, b)) continue;
+    ++certified;
+    for (int j = 0; j <= 63; ++j) {
+      const Vec2 y = a + (j / 63.0) * (b - a);
+      ASSERT_TRUE(brute.visible(p, y)) << "p=(" << p.x << "," << p.y << ") y=(" << y.x << "," << y.y << ")";
+    }
+  }
+  EXPECT_GT(certified, 200);
+  EXPECT_FALSE(GeodesicSource(geo, {6.0, 3.0}).sees_all_of({6.5, 3.0}, {7.0, 3.0}));  // collinear
+}
+
+TEST(GeodesicSource, SeesAllOfFailsAroundAnIsland) {
+  // A small square inside the triangle (p, a, b): p sees a and b, a sees b, but not the
+  // middle of [a, b].
+  PolygonMap map;
+  map.boundary = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  map.obstacles.push_back({{5, 5}, {5, 5.2}, {5.2, 5.2}, {5.2, 5}});
+  const GeodesicMap geo(map);
+  const Vec2 p{5.1, 2.0}, a{3.0, 8.0}, b{7.0, 8.0};
+  ASSERT_TRUE(geo.visible(p, a));
+  ASSERT_TRUE(geo.visible(p, b));
+  ASSERT_FALSE(geo.visible(p, {5.1, 8.0}));
+  EXPECT_FALSE(GeodesicSource(geo, p).sees_all_of(a, b));
+  // Without the island in it (a triangle to the left of the square) it holds.
+  EXPECT_TRUE(GeodesicSource(geo, p).sees_all_of(a, {4.0, 8.0}));
+}
+
 TEST(Geodesic, ReflexVerticesOfFourRooms) {
   const GeodesicMap geo(four_rooms());
   // 8 at the door jambs of the outer wall, 8 at the tips of the cross.

@@ -83,6 +83,12 @@ class GeodesicSource {
   /// d_g(p, q) and the end of the first path segment (Def. 4.1: e(p, q) points at it).
   Start path_start(Vec2 q) const;
   Vec2 source() const { return p_; }
+  /// A sufficient, exact test that the source sees every point of the segment [a, b] (a
+  /// and b in the closure of Q): it sees a and b, a sees b, and no vertex of ∂Q lies in the
+  /// closed triangle (source, a, b) other than its corners, so the triangle lies in the
+  /// closure of Q. false means "not shown" (tested on maps of at most 64 vertices only;
+  /// larger maps always answer false).
+  bool sees_all_of(Vec2 a, Vec2 b) const;
 
  private:
   const GeodesicMap* map_;
