@@ -74,9 +74,9 @@ Command CentroidalDisCoverage::do_command(const WorldView& view, std::size_t i) 
   // The wall-free disk around the robot spares visibility tests: dist(p, ∂Q) in double has
   // a relative error ~1e-16, far inside the margin of 1e-9.
   const double clear = (1.0 - 1e-9) * view.indices().contracted().boundary_distance(view.position(i));
-  const SegmentDistanceField::Near field = snapshot.share_field(i).near(
-      view.position(i), parameters_.integration_range, clear);
-  const DistanceFunction distance = [&field](Vec2 q) { return field.distance(q); };
+  const std::shared_ptr<const SegmentDistanceField::Near> field =
+      snapshot.share_near(i, view.position(i), parameters_.integration_range, clear);
+  const DistanceFunction distance = [&field](Vec2 q) { return field->distance(q); };
   const StarDomain domain = centroidal_domain(view, i, parameters_.integration_range, parameters_);
   Command c;
   if (parameters_.density == FrontierDensityKind::kGaussian) {

@@ -44,9 +44,17 @@ std::vector<Segment2> polyline_segments(const std::vector<Polyline>& polylines) 
 
 /// The share fields of a snapshot and its copies, each built on first use.
 struct WorldSnapshot::LazyFields {
-  explicit LazyFields(std::size_t n) : built(n), fields(n) {}
+  explicit LazyFields(std::size_t n) : built(n), fields(n), near(n) {}
   std::vector<std::once_flag> built;
   std::vector<std::optional<SegmentDistanceField>> fields;
+  /// The last Near per robot (share_near), with the centre and radius it was asked for.
+  struct KeptNear {
+    std::shared_ptr<const SegmentDistanceField::Near> near;
+    Vec2 center{};
+    double radius = 0.0;
+  };
+  std::mutex near_mutex;
+  std::vector<KeptNear> near;
 };
 
 WorldSnapshot::WorldSnapshot(const MapIndices& indices, std::vector<Polyline> frontier,
@@ -89,6 +97,23 @@ const SegmentDistanceField& WorldSnapshot::share_field(std::size_t i) const {
     fields_->fields[i].emplace(indices_->geodesic(), polyline_segments(s.pieces));
   });
   return *fields_->fields[i];
+}
+
+std::shared_ptr<const SegmentDistanceField::Near> WorldSnapshot::share_near(
+    std::size_t i, Vec2 center, double radius, double clear) const {
+  const SegmentDistanceField& field = share_field(i);
+  {
+    const std::lock_guard<std::mutex> lock(fields_->near_mutex);
+    const LazyFields::KeptNear& kept = fields_->near.at(i);
+    if (kept.near && kept.radius == radius && distance(kept.center, center) <= kNearReuse) {
+      return kept.near;
+    }
+  }
+  auto near = std::make_shared<const SegmentDistanceField::Near>(
+      field.near(center, radius + kNearReuse, clear));
+  const std::lock_guard<std::mutex> lock(fields_->near_mutex);
+  fields_->near.at(i) = {near, center, radius};
+  return near;
 }
 
 WorldSnapshot WorldSnapshot::from_explored_set(const MapIndices& indices,

@@ -17,6 +17,7 @@
 #include "dcv/engine/strategies/orientation.h"
 #include "dcv/engine/strategies/strategy_factory.h"
 #include "dcv/engine/strategies/world_snapshot.h"
+#include "dcv/engine/explored/explored_set.h"
 #include "support/library_maps.h"
 
 namespace dcv {
@@ -282,6 +283,32 @@ TEST(CentroidalStrategy, SnapshotFromAnExploredSetSteersIntoUnexploredSpace) {
   const Command c = CentroidalDisCoverage(params).command(view, 0);
   EXPECT_EQ(c.mode, RobotMode::kExplore);
   EXPECT_GT(c.velocity_direction.x, 0.99);
+}
+
+TEST(WorldSnapshot, ShareNearIsKeptForNearbyCentresAndAnswersAsTheField) {
+  // Four rooms, one robot sensing in a room next to a doorway: its share has hidden parts.
+  ExploredSet explored(rooms4().map());
+  const Vec2 p{6.0, 3.5};
+  explored.add(rooms4().visibility().limited_visibility_polygon(p, 2.0, 1e-3));
+  const WorldSnapshot snap = WorldSnapshot::from_explored_set(rooms4(), explored, {p});
+  ASSERT_FALSE(snap.share(0).empty());
+  const auto first = snap.share_near(0, p, 0.5, 0.0);
+  // Within kNearReuse of the kept centre and with the same radius: the same Near.
+  EXPECT_EQ(snap.share_near(0, p + Vec2{0.03, 0.03}, 0.5, 0.0), first);
+  // Farther, or another radius: a new one.
+  const auto moved = snap.share_near(0, p + Vec2{0.2, 0.0}, 0.5, 0.0);
+  EXPECT_NE(moved, first);
+  EXPECT_NE(snap.share_near(0, p + Vec2{0.2, 0.0}, 0.4, 0.0), moved);
+  // The kept Near answers as the field for every point within radius + kNearReuse of its
+  // centre (the points of a later robot position's domain).
+  const Vec2 c = p + Vec2{0.2, 0.0};
+  const auto near = snap.share_near(0, c, 0.5, 0.0);
+  const SegmentDistanceField& field = snap.share_field(0);
+  for (int k = 0; k < 400; ++k) {
+    const double angle = 0.1 * k, radius = (0.5 + WorldSnapshot::kNearReuse) * (k % 20) / 19.0;
+    const Vec2 q = c + radius * Vec2{std::cos(angle), std::sin(angle)};
+    ASSERT_DOUBLE_EQ(near->distance(q), field.distance(q)) << q.x << ", " << q.y;
+  }
 }
 
 TEST(VoronoiRestriction, TangentWindowsOfTheContractedDomainAreClosed) {

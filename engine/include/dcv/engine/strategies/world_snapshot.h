@@ -102,6 +102,14 @@ class WorldSnapshot {
   /// Built on first use, once per robot (std::call_once, so thread-safe; copies of the
   /// snapshot share the fields): strategies that never ask (orientation) never pay for it.
   const SegmentDistanceField& share_field(std::size_t i) const;
+  /// share_field(i).near(center, radius + kNearReuse, clear), kept for the next call: a
+  /// later call for a centre within kNearReuse of the kept one (the next stages of an
+  /// integration step, the robot having moved a little) with the same radius gets the kept
+  /// Near, whose answers are the same (a Near answers exactly for every query within its
+  /// radius; `clear` is the caller's for `center`, and the kept one's for its own centre).
+  std::shared_ptr<const SegmentDistanceField::Near> share_near(std::size_t i, Vec2 center,
+                                                               double radius, double clear) const;
+  static constexpr double kNearReuse = 0.05;  ///< m
 
  private:
   const MapIndices* indices_;
