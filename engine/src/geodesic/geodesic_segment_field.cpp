@@ -400,9 +400,16 @@ double SegmentDistanceField::Near::hidden_distance(Vec2 q, double delta) const {
   thread_local std::vector<std::pair<double, int>> nodes;
   nodes.clear();
   for (const int v : f.node_order_) nodes.push_back({f.node_distance_[v] + length(q, m.nodes[v]), v});
-  std::sort(nodes.begin(), nodes.end());
+  // Cheapest first, by selection (the first or second is nearly always accepted): the order
+  // of a sort by (length, vertex).
   double best = kInf;
-  for (const auto& [l, v] : nodes) {
+  for (std::size_t taken = 0; taken < nodes.size(); ++taken) {
+    std::size_t k = taken;
+    for (std::size_t j = taken + 1; j < nodes.size(); ++j) {
+      if (nodes[j] < nodes[k]) k = j;
+    }
+    std::swap(nodes[taken], nodes[k]);
+    const auto [l, v] = nodes[taken];
     if (!(l < outside)) break;
     if (m.tangent(v, q) && m.vis.visible(q, m.nodes[v])) {
       best = l;

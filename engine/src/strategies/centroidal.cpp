@@ -68,7 +68,7 @@ CentroidalDisCoverage::CentroidalDisCoverage(StrategyParameters parameters)
 
 Command CentroidalDisCoverage::do_command(const WorldView& view, std::size_t i) const {
   const WorldSnapshot& snapshot = view.snapshot();
-  if (!has_reachable_share(view, i)) return fallback_command(view, i, parameters_);
+  if (snapshot.share(i).empty()) return fallback_command(view, i, parameters_);
   // Every point of the integration domain is within r̄ of the robot: the distance queries
   // of the density scan only the frontier segments that can be nearest there.
   // The wall-free disk around the robot spares visibility tests: dist(p, ∂Q) in double has
@@ -76,6 +76,10 @@ Command CentroidalDisCoverage::do_command(const WorldView& view, std::size_t i) 
   const double clear = (1.0 - 1e-9) * view.indices().contracted().boundary_distance(view.position(i));
   const std::shared_ptr<const SegmentDistanceField::Near> field =
       snapshot.share_near(i, view.position(i), parameters_.integration_range, clear);
+  // has_reachable_share, by the same distance (the Near's answer is the field's).
+  if (!std::isfinite(field->distance(view.position(i)))) {
+    return fallback_command(view, i, parameters_);
+  }
   const DistanceFunction distance = [&field](Vec2 q) { return field->distance(q); };
   const StarDomain domain = centroidal_domain(view, i, parameters_.integration_range, parameters_);
   Command c;
