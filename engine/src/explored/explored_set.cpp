@@ -349,7 +349,11 @@ void ExploredSet::add_all(const std::vector<Ring>& sensed) {
             explored::translated(p.paths, p.origin.X - t.origin.X, p.origin.Y - t.origin.Y),
             {t.expanded});
         if (piece.empty()) continue;
-        t.u = explored::union_of(t.u, piece, *m.lattice);
+        cl::Paths grown = explored::union_of(t.u, piece, *m.lattice);
+        // A piece already inside U leaves Clipper's union as it was: the tile's frontier,
+        // area and point location (refresh, a function of U alone) stay the same.
+        if (grown == t.u) continue;
+        t.u = std::move(grown);
         touched.push_back(k);
       }
     }
