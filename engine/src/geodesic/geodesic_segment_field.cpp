@@ -354,23 +354,26 @@ SegmentDistanceField::Near SegmentDistanceField::near(Vec2 center, double radius
     stack[top++] = b.left;
     stack[top++] = b.right;
   }
-  // Nearest to the centre first: a query at distance δ from the centre can stop at the first
-  // candidate σ with |c − σ| − δ above the best distance found (|q − σ| ≥ |c − σ| − δ).
-  std::sort(by_distance.begin(), by_distance.end());
+  // A query at distance δ from the centre need not open a candidate σ with |c − σ| − δ above
+  // the best distance found (|q − σ| ≥ |c − σ| − δ): ArcRuns orders them by that bound.
+  std::vector<int> candidates;
+  std::vector<double> lower;
+  candidates.reserve(by_distance.size());
+  lower.reserve(by_distance.size());
   for (const auto& [l, seg] : by_distance) {
-    n.candidates_.push_back(seg);
-    n.lower_.push_back(l - kMargin);
+    candidates.push_back(seg);
+    lower.push_back(l - kMargin);
   }
-  n.arcs_ = ArcRuns(segments_, n.candidates_, n.lower_);
+  n.arcs_ = ArcRuns(segments_, candidates, lower);
   return n;
 }
 
 double SegmentDistanceField::Near::distance(Vec2 q) const {
   const double delta = length(q, center_);
-  if (candidates_.empty() || !(delta <= radius_)) return field_->distance(q);
+  if (arcs_.candidate_count() == 0 || !(delta <= radius_)) return field_->distance(q);
   // The Euclidean-nearest candidate by squared length (√ is monotone: the same minimum).
-  // lower_[k] = |c − σ_k| − margin bounds |q − σ_k| + δ from below, up to rounding far
-  // below the margin (see near()), so candidates with lower_[k] − δ above √best are not
+  // A candidate's |c − σ| − margin bounds |q − σ| + δ from below, up to rounding far below
+  // the margin (see near()), so candidates whose bound less δ is above √best are not
   // opened; the chords of one circle are searched by angle (arc_runs.h).
   const ArcRuns::Nearest nearest = arcs_.nearest(q, delta);
   const double best = nearest.squared;

@@ -46,6 +46,8 @@ class ArcRuns {
   void within(Vec2 q, double delta, double limit, std::vector<Nearest>& out) const;
 
   std::size_t run_count() const { return runs_.size(); }
+  /// Every candidate, in runs or single.
+  std::size_t candidate_count() const { return chord_.size() + items_.size() - runs_.size(); }
   /// Chords inside runs (the rest of the candidates are scanned one by one).
   std::size_t chords_in_runs() const { return chord_.size(); }
 

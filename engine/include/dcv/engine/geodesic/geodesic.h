@@ -137,7 +137,7 @@ class SegmentDistanceField {
   class Near {
    public:
     double distance(Vec2 q) const;
-    std::size_t candidate_count() const { return candidates_.size(); }
+    std::size_t candidate_count() const { return arcs_.candidate_count(); }
     /// Candidates grouped into arcs of one circle (the rest are scanned one by one).
     std::size_t chords_in_arcs() const { return arcs_.chords_in_runs(); }
 
@@ -146,16 +146,15 @@ class SegmentDistanceField {
     const SegmentDistanceField* field_ = nullptr;
     Vec2 center_{};
     double radius_ = 0.0;
-    std::vector<int> candidates_;  ///< nearest to center_ first
-    std::vector<double> lower_;    ///< per candidate: its distance to center_ − a margin
-    /// The candidates for the Euclidean-nearest scan, chords of one circle grouped by angle.
+    /// The candidates (the segments within D + 2·radius of center_), chords of one circle
+    /// or line grouped by angle, each with its distance to center_ less a margin.
     ArcRuns arcs_;
     double clear_ = 0.0;           ///< the open disk B(center_, clear_) holds no wall
     /// Every segment not among the candidates is farther than this from center_.
     double outside_ = 0.0;
     /// d_g(q, segments) when q does not see its Euclidean-nearest point: the search of
-    /// `query` over this list (nearest to the centre first) and the reflex vertices, which
-    /// hands over to `query` only if the answer could lie beyond the list.
+    /// `query` over the candidates and the reflex vertices, which hands over to `query`
+    /// only if the answer could lie beyond the candidates.
     double hidden_distance(Vec2 q, double delta) const;
   };
   /// `clear`: a radius such that the open disk B(center, clear) contains no point of ∂Q
