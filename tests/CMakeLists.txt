@@ -53,6 +53,7 @@ dcv_add_test_suite(dcv_engine_tests LABEL unit TIMEOUT 120
     engine/geodesic/voronoi_test.cpp
     engine/explored/explored_set_test.cpp
     engine/explored/explored_set_union_test.cpp
+    engine/explored/explored_set_lattice_test.cpp
     engine/explored/explored_set_stress_test.cpp
     engine/domains/star_domain_ops_test.cpp
     engine/domains/density_test.cpp

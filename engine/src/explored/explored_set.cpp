@@ -346,7 +346,9 @@ void ExploredSet::add_all(const std::vector<Ring>& sensed) {
         Tile& t = m.tiles[k];
         if (t.kind == TileKind::kAllBlocked) continue;
         const cl::Paths piece = explored::intersection_of(
-            explored::translated(p.paths, p.origin.X - t.origin.X, p.origin.Y - t.origin.Y),
+            explored::clamped_outside(
+                explored::translated(p.paths, p.origin.X - t.origin.X, p.origin.Y - t.origin.Y),
+                t.expanded[0], t.expanded[2]),
             {t.expanded});
         if (piece.empty()) continue;
         cl::Paths grown = explored::union_of(t.u, piece, *m.lattice);

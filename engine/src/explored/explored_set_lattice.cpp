@@ -105,6 +105,63 @@ cl::Path box_path(cl::IntPoint lo, cl::IntPoint hi) {
   return {{lo.X, lo.Y}, {hi.X, lo.Y}, {hi.X, hi.Y}, {lo.X, hi.Y}};
 }
 
+cl::Paths clamped_outside(const cl::Paths& paths, cl::IntPoint lo, cl::IntPoint hi) {
+  // Outcode bits: beyond x = lo.X (1), x = hi.X (2), y = lo.Y (4), y = hi.Y (8), strictly.
+  const auto outcode = [&](const cl::IntPoint& p) {
+    return (p.X < lo.X ? 1 : 0) | (p.X > hi.X ? 2 : 0) | (p.Y < lo.Y ? 4 : 0) | (p.Y > hi.Y ? 8 : 0);
+  };
+  const cl::cInt x0 = lo.X - 1, x1 = hi.X + 1, y0 = lo.Y - 1, y1 = hi.Y + 1;
+  // b between a and c on one line of the grown box (only clamped vertices can be there).
+  const auto same_line = [&](const cl::IntPoint& a, const cl::IntPoint& b, const cl::IntPoint& c) {
+    return (a.X == b.X && b.X == c.X && (b.X == x0 || b.X == x1)) ||
+           (a.Y == b.Y && b.Y == c.Y && (b.Y == y0 || b.Y == y1));
+  };
+  cl::Paths out;
+  out.reserve(paths.size());
+  std::vector<int> code;
+  for (const cl::Path& path : paths) {
+    const std::size_t n = path.size();
+    code.resize(n);
+    for (std::size_t i = 0; i < n; ++i) code[i] = outcode(path[i]);
+    cl::Path reduced;
+    reduced.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t prev = (i + n - 1) % n, next = (i + 1) % n;
+      cl::IntPoint p = path[i];
+      if ((code[prev] & code[i]) != 0 && (code[i] & code[next]) != 0) {
+        p = {std::clamp(p.X, x0, x1), std::clamp(p.Y, y0, y1)};
+      }
+      bool repeated = false;
+      while (!reduced.empty()) {
+        if (reduced.back() == p) {
+          repeated = true;
+          break;
+        }
+        if (reduced.size() < 2 || !same_line(reduced[reduced.size() - 2], reduced.back(), p)) break;
+        reduced.pop_back();
+      }
+      if (!repeated) reduced.push_back(p);
+    }
+    // The seam: the same two rules across the path's end.
+    bool changed = true;
+    while (changed && reduced.size() >= 3) {
+      changed = false;
+      if (reduced.front() == reduced.back()) {
+        reduced.pop_back();
+        changed = true;
+      } else if (same_line(reduced[reduced.size() - 2], reduced.back(), reduced.front())) {
+        reduced.pop_back();
+        changed = true;
+      } else if (same_line(reduced.back(), reduced.front(), reduced[1])) {
+        reduced.erase(reduced.begin());
+        changed = true;
+      }
+    }
+    out.push_back(std::move(reduced));
+  }
+  return out;
+}
+
 cl::Paths union_of(const cl::Paths& a, const cl::Paths& b, const Lattice& lattice) {
   cl::Paths u = execute(cl::ctUnion, a, b);
   // Each new vertex is rounded by at most √2/2 unit; the area moves by at most that times the

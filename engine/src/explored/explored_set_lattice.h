@@ -62,6 +62,20 @@ cl::Paths translated(const cl::Paths& paths, cl::cInt dx, cl::cInt dy);
 /// An axis-aligned box as a counter-clockwise path.
 cl::Path box_path(cl::IntPoint lo, cl::IntPoint hi);
 
+/// The paths made cheaper to intersect with the closed box [lo, hi], with the same
+/// intersection. A vertex whose two edges each lie strictly on the outer side of one of the
+/// box's four lines (each edge's two ends beyond the same line: Cohen–Sutherland's trivial
+/// rejection) is clamped onto the box grown by one unit; then repeated vertices, and vertices
+/// between two neighbours on the same line of the grown box, are dropped. Every edge stays
+/// strictly beyond its line while the vertices slide (a half-plane is convex), so no edge
+/// ever crosses the box and the winding number of every point of the box is unchanged: the
+/// paths' intersection with the box is the same set. The edges that cross the box keep their
+/// exact end points, so Clipper computes the same crossing vertices; its rounding of one to a
+/// lattice point can still differ by one unit, rarely, because that rounding also depends on
+/// the scanbeams of the whole input (5 of 2000 random stars in the test). Runs of a sensed
+/// polygon far outside a tile collapse to a few vertices on the grown box.
+cl::Paths clamped_outside(const cl::Paths& paths, cl::IntPoint lo, cl::IntPoint hi);
+
 /// a ∪ b, a ∩ b, a \ b of two polygon sets (non-zero fill). The results are valid by
 /// construction; the union is also checked against max(|a|, |b|) ≤ |a ∪ b| ≤ |a| + |b| up to
 /// the rounding of new vertices (unit × the operands' perimeters) and a failure is an
