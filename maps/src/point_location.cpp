@@ -2,6 +2,7 @@
 #include "dcv/maps/point_location.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -53,53 +54,126 @@ Side locate(Vec2 q, std::span<const Ring> rings) {
 }
 
 BandedRings::BandedRings(std::span<const Ring> rings) {
+  auto data = std::make_shared<Data>();
+  Data& d = *data;
   double y1 = -std::numeric_limits<double>::infinity();
-  y0_ = std::numeric_limits<double>::infinity();
+  d.y0 = std::numeric_limits<double>::infinity();
   for (const Ring& ring : rings) {
     for (std::size_t i = 0; i < ring.size(); ++i) {
-      edges_.push_back({ring[i], ring[(i + 1) % ring.size()]});
-      y0_ = std::min(y0_, ring[i].y);
+      d.edges.push_back({ring[i], ring[(i + 1) % ring.size()]});
+      d.y0 = std::min(d.y0, ring[i].y);
       y1 = std::max(y1, ring[i].y);
     }
   }
-  if (edges_.empty()) return;
-  // About four edges a band; a band of zero height (all edges horizontal) is one band.
-  bands_ = std::max(1, static_cast<int>(edges_.size() / 4));
-  inverse_height_ = y1 > y0_ ? bands_ / (y1 - y0_) : 0.0;
-  std::vector<int> count(static_cast<std::size_t>(bands_) + 1, 0);
-  for (const auto& [a, b] : edges_) {
-    for (int k = band_of(std::min(a.y, b.y)); k <= band_of(std::max(a.y, b.y)); ++k) ++count[k + 1];
+  if (!d.edges.empty()) {
+    // About four edges a band; a band of zero height (all edges horizontal) is one band.
+    d.bands = std::max(1, static_cast<int>(d.edges.size() / 4));
+    d.inverse_height = y1 > d.y0 ? d.bands / (y1 - d.y0) : 0.0;
+    std::vector<int> count(static_cast<std::size_t>(d.bands) + 1, 0);
+    for (const auto& [a, b] : d.edges) {
+      for (int k = d.band_of(std::min(a.y, b.y)); k <= d.band_of(std::max(a.y, b.y)); ++k) ++count[k + 1];
+    }
+    d.start.assign(count.size(), 0);
+    for (std::size_t k = 1; k < count.size(); ++k) d.start[k] = d.start[k - 1] + count[k];
+    d.items.resize(static_cast<std::size_t>(d.start.back()));
+    std::vector<int> fill(d.start.begin(), d.start.end() - 1);
+    for (int e = 0; e < static_cast<int>(d.edges.size()); ++e) {
+      const auto& [a, b] = d.edges[e];
+      for (int k = d.band_of(std::min(a.y, b.y)); k <= d.band_of(std::max(a.y, b.y)); ++k) {
+        d.items[fill[k]++] = e;
+      }
+    }
+    d.build_cells();
   }
-  start_.assign(count.size(), 0);
-  for (std::size_t k = 1; k < count.size(); ++k) start_[k] = start_[k - 1] + count[k];
-  items_.resize(static_cast<std::size_t>(start_.back()));
-  std::vector<int> fill(start_.begin(), start_.end() - 1);
-  for (int e = 0; e < static_cast<int>(edges_.size()); ++e) {
-    const auto& [a, b] = edges_[e];
-    for (int k = band_of(std::min(a.y, b.y)); k <= band_of(std::max(a.y, b.y)); ++k) {
-      items_[fill[k]++] = e;
+  data_ = std::move(data);
+}
+
+int BandedRings::Data::band_of(double y) const {
+  if (inverse_height == 0.0) return 0;
+  const double k = std::floor((y - y0) * inverse_height);
+  return static_cast<int>(std::clamp(k, 0.0, static_cast<double>(bands - 1)));
+}
+
+long BandedRings::Data::cell_of(double v, long first, long count) const {
+  const double f = std::floor(v * inverse_cell);
+  if (!(f >= static_cast<double>(first) - 1.0 && f <= static_cast<double>(first + count))) return -1;
+  auto i = static_cast<long>(f);
+  // Scaling by a power of two is exact but for subnormal results: confirm i·h ≤ v < (i + 1)·h by comparisons of
+  // exact doubles, one step either way at most.
+  if (static_cast<double>(i) * cell > v) --i;
+  if (static_cast<double>(i + 1) * cell <= v) ++i;
+  i -= first;
+  return i >= 0 && i < count ? i : -1;
+}
+
+void BandedRings::Data::build_cells() {
+  if (edges.size() < 8) return;
+  double x0 = edges.front().first.x, x1 = x0, ya = edges.front().first.y, yb = ya;
+  for (const auto& [a, b] : edges) {
+    x0 = std::min({x0, a.x, b.x}), x1 = std::max({x1, a.x, b.x});
+    ya = std::min({ya, a.y, b.y}), yb = std::max({yb, a.y, b.y});
+  }
+  const double extent = std::max(x1 - x0, yb - ya);
+  if (!(extent > 0.0) || !std::isfinite(extent)) return;
+  int exponent = 0;
+  std::frexp(extent / 32.0, &exponent);  // extent / 32 < 2^exponent: ≤ 33 cells a side
+  cell = std::ldexp(1.0, exponent);
+  inverse_cell = std::ldexp(1.0, -exponent);
+  const double fx0 = std::floor(std::ldexp(x0, -exponent)), fy0 = std::floor(std::ldexp(ya, -exponent));
+  const double fx1 = std::floor(std::ldexp(x1, -exponent)), fy1 = std::floor(std::ldexp(yb, -exponent));
+  if (!(fx1 - fx0 < 64.0 && fy1 - fy0 < 64.0)) return;
+  // One cell of margin on each side for the one-step corrections of cell_of.
+  cell_x0 = static_cast<long>(fx0) - 1, cell_y0 = static_cast<long>(fy0) - 1;
+  cells_x = static_cast<long>(fx1 - fx0) + 3, cells_y = static_cast<long>(fy1 - fy0) + 3;
+  cells.assign(static_cast<std::size_t>(cells_x * cells_y), kUnknown);
+  for (const auto& [a, b] : edges) {
+    const long i0 = cell_of(std::min(a.x, b.x), cell_x0, cells_x);
+    const long i1 = cell_of(std::max(a.x, b.x), cell_x0, cells_x);
+    const long j0 = cell_of(std::min(a.y, b.y), cell_y0, cells_y);
+    const long j1 = cell_of(std::max(a.y, b.y), cell_y0, cells_y);
+    for (long j = j0; j <= j1; ++j) {
+      for (long i = i0; i <= i1; ++i) cells[static_cast<std::size_t>(j * cells_x + i)] = kTouched;
     }
   }
 }
 
-int BandedRings::band_of(double y) const {
-  if (inverse_height_ == 0.0) return 0;
-  const double k = std::floor((y - y0_) * inverse_height_);
-  return static_cast<int>(std::clamp(k, 0.0, static_cast<double>(bands_ - 1)));
+Side BandedRings::locate(Vec2 q) const {
+  if (!data_) return Side::kOutside;
+  const Data& d = *data_;
+  if (!d.cells.empty()) {
+    const long i = d.cell_of(q.x, d.cell_x0, d.cells_x);
+    const long j = d.cell_of(q.y, d.cell_y0, d.cells_y);
+    if (i >= 0 && j >= 0) {
+      std::atomic_ref<signed char> cell(d.cells[static_cast<std::size_t>(j * d.cells_x + i)]);
+      const signed char known = cell.load(std::memory_order_relaxed);
+      if (known == 0 || known == 1) return known == 1 ? Side::kInside : Side::kOutside;
+      if (known == kUnknown) {
+        // The centre of the cell: an exact double inside it, on no edge.
+        const Vec2 centre{(static_cast<double>(d.cell_x0 + i) + 0.5) * d.cell,
+                          (static_cast<double>(d.cell_y0 + j) + 0.5) * d.cell};
+        const Side side = d.locate_in_band(centre);
+        if (side != Side::kOnBoundary) {
+          cell.store(side == Side::kInside ? 1 : 0, std::memory_order_relaxed);
+          return side;
+        }
+      }
+    }
+  }
+  return d.locate_in_band(q);
 }
 
-Side BandedRings::locate(Vec2 q) const {
+Side BandedRings::Data::locate_in_band(Vec2 q) const {
   bool inside = false;
   if (!(q.y == q.y)) {  // NaN: no band; every edge, as locate(q, rings) does
-    for (const auto& [a, b] : edges_) {
+    for (const auto& [a, b] : edges) {
       if (cross_edge(q, a, b, inside)) return Side::kOnBoundary;
     }
     return inside ? Side::kInside : Side::kOutside;
   }
-  if (edges_.empty()) return Side::kOutside;
+  if (edges.empty()) return Side::kOutside;
   const int k = band_of(q.y);
-  for (int i = start_[k]; i < start_[k + 1]; ++i) {
-    const auto& [a, b] = edges_[items_[i]];
+  for (int i = start[k]; i < start[k + 1]; ++i) {
+    const auto& [a, b] = edges[items[i]];
     if (cross_edge(q, a, b, inside)) return Side::kOnBoundary;
   }
   return inside ? Side::kInside : Side::kOutside;

@@ -7,6 +7,7 @@
 /// comparison of input doubles or an exact orientation predicate on them, so the answer is
 /// exact for any double input. Weakly simple rings (pinches) are fine.
 
+#include <memory>
 #include <span>
 #include <utility>
 #include <vector>
@@ -31,20 +32,42 @@ Side locate(Vec2 q, const PolygonMap& map);
 /// only the edges of q's band. The same answer as locate(q, rings) for every q: an edge's
 /// part in the parity and the on-edge test do not depend on the others, and every edge
 /// whose y-range holds q.y is in q's band. Build O(edges + band crossings).
+///
+/// Rings of ≥ 8 edges also get a grid of at most 33 × 33 half-open square cells
+/// [i·h, (i+1)·h) × [j·h, (j+1)·h), h a power of two, so that a point's cell is decided
+/// exactly (and checked by comparisons). A cell that no edge's bounding box meets holds no
+/// boundary point: every point of it lies on the side of its centre, which is located once,
+/// on the first query in the cell, and remembered (relaxed atomics: queries may run in
+/// parallel). Answers are unchanged; a query in such a cell costs one lookup.
 class BandedRings {
  public:
   BandedRings() = default;
   explicit BandedRings(std::span<const Ring> rings);
   Side locate(Vec2 q) const;
-  bool empty() const { return edges_.empty(); }
+  bool empty() const { return !data_ || data_->edges.empty(); }
 
  private:
-  int band_of(double y) const;
-  std::vector<std::pair<Vec2, Vec2>> edges_;
-  double y0_ = 0.0, inverse_height_ = 0.0;
-  int bands_ = 0;
-  std::vector<int> start_;  ///< band k holds items_[start_[k] .. start_[k + 1])
-  std::vector<int> items_;
+  struct Data {
+    std::vector<std::pair<Vec2, Vec2>> edges;
+    double y0 = 0.0, inverse_height = 0.0;
+    int bands = 0;
+    std::vector<int> start;  ///< band k holds items[start[k] .. start[k + 1])
+    std::vector<int> items;
+    double cell = 1.0, inverse_cell = 1.0;  ///< h, a power of two, and 1/h
+    long cell_x0 = 0, cell_y0 = 0, cells_x = 0, cells_y = 0;
+    /// Per cell: kTouched, kUnknown, or the side of the cell (0 outside, 1 inside); written
+    /// once per cell through std::atomic_ref.
+    mutable std::vector<signed char> cells;
+
+    int band_of(double y) const;
+    Side locate_in_band(Vec2 q) const;
+    /// The cell index of v along one axis: ⌊v / h⌋ − first, or −1 outside [0, count).
+    long cell_of(double v, long first, long count) const;
+    void build_cells();
+  };
+  static constexpr signed char kTouched = 2, kUnknown = -1;
+  /// Immutable once built (but for the cells' remembered sides): copies share it.
+  std::shared_ptr<const Data> data_;
 };
 
 }  // namespace dcv
