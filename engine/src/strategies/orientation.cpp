@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -112,13 +113,17 @@ double polish(const D& dh, double x, double w) {
 
 /// The root of H' in [lo, hi] with H'(lo) > 0 > H'(hi), to 1e-13 rad: Newton's steps on
 /// H' with H'' (quadratic convergence, ~4 steps from a bracket of 4e-3 rad), a bisection
-/// wherever a step would leave the bracket or H'' ≥ 0. `slope(δ, &curvature)` returns H'.
+/// wherever a step would leave the bracket or H'' ≥ 0. `slope(δ, &curvature, &rounding)`
+/// returns H'. It stops at an x where |H'| is within its rounding bound: there the sign of
+/// the computed H' is noise, and bisecting on it to 1e-13 rad (up to ~20 more sums when H
+/// is tiny, at the start of a run) would only follow the noise.
 template <class S>
 double newton_on_slope(const S& slope, double lo, double hi) {
   double x = 0.5 * (lo + hi);
   for (int k = 0; k < 200 && hi - lo > 1e-13; ++k) {
-    double curvature = 0.0;
-    const double g = slope(x, &curvature);
+    double curvature = 0.0, rounding = 0.0;
+    const double g = slope(x, &curvature, &rounding);
+    if (std::abs(g) <= rounding) return x;
     if (g > 0) {
       lo = x;
     } else if (g < 0) {
@@ -147,6 +152,18 @@ double maximise(const F& h, const D& dh, const S& slope, double a, double b) {
     return newton_on_slope(slope, x - kWindow, x + kWindow);
   }
   return polish(dh, golden_section_max(h, a, b), 1e-6);
+}
+
+/// The maximiser of the parabola through (x0, h0), (x1, h1), (x2, h2), three distinct
+/// abscissae; NaN unless the parabola is concave.
+double parabola_vertex(double x0, double h0, double x1, double h1, double x2, double h2) {
+  const double p = (x1 - x0) * (h1 - h2), q = (x1 - x2) * (h1 - h0);
+  const double denominator = p - q;
+  // Concave ⇔ the second divided difference is negative ⇔ (for x0 < x1 < x2 or reversed)
+  // the sign test below; its vertex x1 − ½·((x1−x0)·p − (x1−x2)·q)/(p − q).
+  const double second = ((h2 - h1) / (x2 - x1) - (h1 - h0) / (x1 - x0)) / (x2 - x0);
+  if (!(second < 0.0) || denominator == 0.0) return std::numeric_limits<double>::quiet_NaN();
+  return x1 - 0.5 * ((x1 - x0) * p - (x1 - x2) * q) / denominator;
 }
 
 }  // namespace
@@ -205,24 +222,40 @@ double HeadingObjective::derivative(double delta) const {
   return sum;
 }
 
-double HeadingObjective::slope(double delta, double* curvature) const {
+double HeadingObjective::slope(double delta, double* curvature, double* rounding) const {
   const double inv_theta_sq = 1.0 / (theta_ * theta_);
   const double inv = 0.5 * inv_theta_sq;
-  double first = 0, second = 0;
+  double first = 0, second = 0, sum_ea = 0, sum_e = 0;
   for (std::size_t k = 0; k < weight_.size(); ++k) {
     const double a = wrap_angle(direction_[k] - delta);
     const double e = weight_[k] * std::exp(-a * a * inv);
     first += e * a * inv_theta_sq;
     second += e * (a * a * inv_theta_sq - 1.0) * inv_theta_sq;
+    sum_ea += e * std::abs(a);
+    sum_e += e;
   }
   if (curvature) *curvature = second;
+  if (rounding) {
+    // The error of H' = Σ t_k, t_k = e_k·a_k/θ², against the exact sum of the same weights
+    // and directions (ε the unit roundoff): a = wrap(φ − δ) is off by ≤ 4πε; that moves
+    // e = w·exp(−a²/2θ²) by ≤ |a|·4πε/θ² · e, and t by ≤ e·4πε/θ²; exp and the products add
+    // ≤ 8ε relative; summing n terms adds ≤ n·ε·Σ|t_k|. Together
+    // |δH'| ≤ ε/θ² · ((8 + n + 4π²/θ²)·Σ e|a| + 4π·Σ e).
+    const double eps = std::numeric_limits<double>::epsilon();
+    const double n = static_cast<double>(weight_.size());
+    *rounding = eps * inv_theta_sq *
+                ((8.0 + n + 4.0 * kPi * kPi * inv_theta_sq) * sum_ea + 4.0 * kPi * sum_e);
+  }
   return first;
 }
 
-double HeadingObjective::local_maximum(double delta0) const {
+double HeadingObjective::local_maximum(double delta0, double* slope_at_start) const {
   const auto h = [this](double d) { return value(d); };
+  const auto dh = [this](double d) { return derivative(d); };
+  const auto sl = [this](double d, double* c, double* r) { return slope(d, c, r); };
   const double step = std::min(theta_ / 4.0, 0.1);
   const double g0 = derivative(delta0);
+  if (slope_at_start) *slope_at_start = g0;
   double prev = delta0, h_prev = h(delta0);
   double s = g0 > 0 ? 1.0 : -1.0;
   if (g0 == 0.0) {  // flat, a critical point, or symmetric: probe both sides
@@ -230,16 +263,32 @@ double HeadingObjective::local_maximum(double delta0) const {
     if (up <= h_prev && down <= h_prev) return wrap_angle(delta0);
     s = up >= down ? 1.0 : -1.0;
   }
+  double before = prev, h_before = h_prev;  // the sample before prev (none yet)
   const int max_steps = static_cast<int>(std::ceil(2 * kPi / step)) + 1;
   for (int k = 0; k < max_steps; ++k) {
     const double next = prev + s * step;
     const double h_next = h(next);
     if (h_next < h_prev) {
       const double a = std::min(prev - s * step, next), b = std::max(prev - s * step, next);
-      const auto dh = [this](double d) { return derivative(d); };
-      const auto sl = [this](double d, double* c) { return slope(d, c); };
+      // The first estimate from the samples already taken: the parabola through the last
+      // three, or, after the first step, the one with slope g0 at δ0 through both values.
+      double x = std::numeric_limits<double>::quiet_NaN();
+      if (k > 0) {
+        x = parabola_vertex(before, h_before, prev, h_prev, next, h_next);
+      } else if (g0 != 0.0) {
+        const double d = next - prev, c = (h_next - h_prev - g0 * d) / (d * d);
+        if (c < 0.0) x = prev - g0 / (2.0 * c);
+      }
+      // Newton on H' in a window of ±step/4 around it when H' changes sign from + to −
+      // there (the window inside [a, b]): the same root as golden section first, without its
+      // dozen evaluations of H. Otherwise the golden-section path (maximise).
+      if (x > a && x < b) {
+        const double lo = std::max(a, x - 0.25 * step), hi = std::min(b, x + 0.25 * step);
+        if (dh(lo) > 0 && dh(hi) < 0) return wrap_angle(newton_on_slope(sl, lo, hi));
+      }
       return wrap_angle(maximise(h, dh, sl, a, b));
     }
+    before = prev, h_before = h_prev;
     prev = next, h_prev = h_next;
   }
   return wrap_angle(delta0);  // H constant along the whole circle
@@ -256,7 +305,7 @@ double HeadingObjective::global_maximum() const {
   }
   const auto h = [this](double d) { return value(d); };
   const auto dh = [this](double d) { return derivative(d); };
-  const auto sl = [this](double d, double* c) { return slope(d, c); };
+  const auto sl = [this](double d, double* c, double* r) { return slope(d, c, r); };
   return wrap_angle(maximise(h, dh, sl, best - step, best + step));
 }
 
@@ -276,8 +325,9 @@ Command OrientationDisCoverage::do_command(const WorldView& view, std::size_t i)
   const HeadingObjective objective(view, i, parameters_);
   if (objective.node_count() == 0) return fallback_command(view, i, parameters_);
   const double delta0 = view.heading(i);
+  double slope_at_start = 0.0;
   const double best = parameters_.heading_search == HeadingSearchMode::kLocal
-                          ? objective.local_maximum(delta0)
+                          ? objective.local_maximum(delta0, &slope_at_start)
                           : objective.global_maximum();
   Command c;
   c.mode = RobotMode::kExplore;
@@ -286,7 +336,9 @@ Command OrientationDisCoverage::do_command(const WorldView& view, std::size_t i)
   const Vec2 u{std::cos(best), std::sin(best)};
   c.step = u;
   c.velocity_direction = u;
-  c.objective.gradient_norm = std::abs(objective.derivative(delta0));
+  c.objective.gradient_norm = std::abs(parameters_.heading_search == HeadingSearchMode::kLocal
+                                           ? slope_at_start
+                                           : objective.derivative(delta0));
 
   // H_orient,i(δ*) (4.39)/(4.49) by the same composite Gauss–Legendre sum that the heading
   // search maximises: H is then exactly the maximised value, and a right-hand-side

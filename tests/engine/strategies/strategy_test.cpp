@@ -17,6 +17,7 @@
 #include "dcv/engine/strategies/orientation.h"
 #include "dcv/engine/strategies/strategy_factory.h"
 #include "dcv/engine/strategies/world_snapshot.h"
+#include "dcv/maps/angles.h"
 #include "dcv/engine/explored/explored_set.h"
 #include "support/library_maps.h"
 
@@ -464,6 +465,48 @@ TEST(OrientationStrategy, LocalMaximumIsFollowedGlobalOptionFindsTheLargerLobe) 
   const Command global = OrientationDisCoverage(params).command(view, 0);
   EXPECT_NEAR(global.heading, 3 * kPi / 4, 1e-3);
   EXPECT_GT(global.objective.H, local.objective.H);
+}
+
+// The local search from 64 starts around the circle against a reference walk: steps of
+// 1e-3 rad uphill from δ0 until H decreases, then bisection on the sign of H' (4.43) to
+// 1e-13. The search's parabola start and Newton's method must reach the same maximiser,
+// to the precision the sum of H' allows (its rounding bound over |H''|).
+TEST(OrientationStrategy, LocalSearchReachesTheUphillMaximumFromEveryStart) {
+  const Vec2 p{5, 3};
+  auto perpendicular = [&](double angle, double half) {
+    const Vec2 c = p + 2.0 * Vec2{std::cos(angle), std::sin(angle)};
+    const Vec2 t{-std::sin(angle), std::cos(angle)};
+    return Polyline{c - half * t, c + half * t};
+  };
+  const WorldSnapshot snap(room(), {perpendicular(-kPi / 4, 0.25), perpendicular(3 * kPi / 4, 1.0),
+                                    perpendicular(0.4, 0.1)},
+                           all_explored(), {p});
+  const WorldView view(snap, {p}, {0.0});
+  const HeadingObjective h(view, 0, defaults());
+  ASSERT_GT(h.node_count(), 0U);
+  const auto reference = [&](double delta0) {
+    const double s = h.derivative(delta0) > 0 ? 1.0 : -1.0;
+    double x = delta0;
+    while (h.value(x + s * 1e-3) >= h.value(x)) x += s * 1e-3;
+    double lo = x - 1e-3, hi = x + 1e-3;  // H' > 0 at lo, < 0 at hi
+    while (hi - lo > 1e-13) {
+      const double m = 0.5 * (lo + hi);
+      (h.derivative(m) > 0 ? lo : hi) = m;
+    }
+    return wrap_angle(0.5 * (lo + hi));
+  };
+  for (int k = 0; k < 64; ++k) {
+    const double delta0 = -kPi + (k + 0.5) * 2 * kPi / 64;
+    double start_slope = 0.0;
+    const double found = h.local_maximum(delta0, &start_slope);
+    EXPECT_EQ(start_slope, h.derivative(delta0));
+    const double expected = reference(delta0);
+    double curvature = 0.0, rounding = 0.0;
+    h.slope(found, &curvature, &rounding);
+    ASSERT_LT(curvature, 0.0) << "start " << delta0;
+    const double precision = std::max(1e-12, 2.0 * rounding / -curvature);
+    EXPECT_NEAR(wrap_angle(found - expected), 0.0, precision) << "start " << delta0;
+  }
 }
 
 TEST(OrientationStrategy, StarShapedTransformAroundTheCross) {

@@ -25,16 +25,21 @@ class HeadingObjective {
   double value(double delta) const;
   double derivative(double delta) const;
   /// H'(δ) by the same sum as derivative() up to rounding, and H''(δ) into `*curvature`
-  /// (if not null): one exponential per node for both.
-  double slope(double delta, double* curvature) const;
+  /// (if not null): one exponential per node for both. `*rounding` (if not null): a bound
+  /// on the rounding error of the returned H' — below it, its sign says nothing.
+  double slope(double delta, double* curvature, double* rounding = nullptr) const;
   std::size_t node_count() const { return weight_.size(); }
 
   /// Local maximum reached by going uphill from δ0 (Remark 4.17, Fig. 4.24): steps of
-  /// min(θ/4, 0.1) rad in the direction of sign H'(δ0) until H decreases, then golden-section
-  /// search to 1e-3 rad and Newton's method on H' (4.43) with H'' to 1e-13 rad (bisection on
-  /// the sign of H' after a golden section to 1e-10 where H' has no sign change near the
-  /// golden estimate). Returns δ0 itself if H is flat (no frontier weight).
-  double local_maximum(double delta0) const;
+  /// min(θ/4, 0.1) rad in the direction of sign H'(δ0) until H decreases; then Newton's method
+  /// on H' (4.43) with H'' to 1e-13 rad, or until |H'| is below the bound of its rounding
+  /// error (its sign, and the root, are then decided as well as the sum can decide them),
+  /// started at the vertex of the parabola through the last samples, in a window of ±step/4
+  /// where H' changes sign from + to −; where it does not, golden-section search to 1e-3 rad
+  /// and Newton in ±2e-3 rad (bisection on the sign of H' after a golden section to 1e-10
+  /// where H' has no sign change near the golden estimate). Returns δ0 itself if H is flat
+  /// (no frontier weight). `*slope_at_start` (if not null): H'(δ0), computed on the way.
+  double local_maximum(double delta0, double* slope_at_start = nullptr) const;
   /// Global maximum: scan at steps ≤ min(θ/8, 2π/64), then golden-section refinement.
   double global_maximum() const;
 
