@@ -180,6 +180,14 @@ GeodesicSource::Start GeodesicSource::path_start(Vec2 q) const {
   return {r.length, m.nodes[r.first]};
 }
 
+bool GeodesicSource::sees(Vec2 q) const {
+  if (seen_known_ && seen_point_ == q) return seen_visible_;
+  seen_visible_ = map_->impl().vis.visible(p_, q);
+  seen_point_ = q;
+  seen_known_ = true;
+  return seen_visible_;
+}
+
 bool GeodesicSource::sees_all_of(Vec2 a, Vec2 b) const {
   const SegmentVisibility& vis = map_->impl().vis;
   constexpr std::size_t kMaxVertices = 64;  // the vertex scan below is linear
@@ -188,7 +196,7 @@ bool GeodesicSource::sees_all_of(Vec2 a, Vec2 b) const {
   const CGAL::Orientation turn = exact_orientation(p, a, b);
   if (turn == CGAL::COLLINEAR) return false;
   const CGAL::Orientation outer = CGAL::opposite(turn);
-  if (!vis.visible(p, a) || !vis.visible(p, b) || !vis.visible(a, b)) return false;
+  if (!sees(a) || !sees(b) || !vis.visible(a, b)) return false;
   // A boundary edge meeting the triangle's interior would cross one of its sides properly
   // (none is blocked) or end inside the closed triangle: no vertex may lie there.
   const Vec2 lo{std::min({p.x, a.x, b.x}), std::min({p.y, a.y, b.y})};

@@ -87,12 +87,19 @@ class GeodesicSource {
   /// and b in the closure of Q): it sees a and b, a sees b, and no vertex of ∂Q lies in the
   /// closed triangle (source, a, b) other than its corners, so the triangle lies in the
   /// closure of Q. false means "not shown" (tested on maps of at most 64 vertices only;
-  /// larger maps always answer false).
+  /// larger maps always answer false). It remembers whether the source sees the last b it
+  /// tested: the segments of a polyline, tested in order, share their ends.
   bool sees_all_of(Vec2 a, Vec2 b) const;
 
  private:
+  /// Whether the source sees q, by one visibility test or by the remembered answer for q.
+  bool sees(Vec2 q) const;
+
   const GeodesicMap* map_;
   Vec2 p_;
+  mutable Vec2 seen_point_{};       ///< the last end tested by sees_all_of
+  mutable bool seen_known_ = false;
+  mutable bool seen_visible_ = false;
   std::vector<double> reach_;  ///< per reflex node w: min over u visible from p of |p−u| + d(u, w)
   std::vector<int> first_;     ///< the u attaining it (−1 if unreachable)
   std::vector<int> by_reach_;  ///< the reachable nodes ordered by (reach_, index)
