@@ -203,6 +203,7 @@ HeadingObjective::HeadingObjective(const WorldView& view, std::size_t i,
 }
 
 double HeadingObjective::value(double delta) const {
+  if (slope_known_ && delta == slope_delta_) return slope_value_;
   const double inv = 1.0 / (2.0 * theta_ * theta_);
   double sum = 0;
   for (std::size_t k = 0; k < weight_.size(); ++k) {
@@ -225,6 +226,7 @@ double HeadingObjective::derivative(double delta) const {
 double HeadingObjective::slope(double delta, double* curvature, double* rounding) const {
   const double inv_theta_sq = 1.0 / (theta_ * theta_);
   const double inv = 0.5 * inv_theta_sq;
+  // inv = 1/(2θ²) bit for bit (a halving is exact), so e is value()'s term.
   double first = 0, second = 0, sum_ea = 0, sum_e = 0;
   for (std::size_t k = 0; k < weight_.size(); ++k) {
     const double a = wrap_angle(direction_[k] - delta);
@@ -235,6 +237,7 @@ double HeadingObjective::slope(double delta, double* curvature, double* rounding
     sum_e += e;
   }
   if (curvature) *curvature = second;
+  slope_delta_ = delta, slope_value_ = sum_e, slope_known_ = true;
   if (rounding) {
     // The error of H' = Σ t_k, t_k = e_k·a_k/θ², against the exact sum of the same weights
     // and directions (ε the unit roundoff): a = wrap(φ − δ) is off by ≤ 4πε; that moves

@@ -47,6 +47,10 @@ class HeadingObjective {
   double theta_;
   std::vector<double> weight_;     ///< quadrature weight · φ(q) · exp(−d_g²/2σ²)
   std::vector<double> direction_;  ///< ∠e(p, q)
+  /// H at the δ of the last slope() call (the same sum, term by term, as value() forms):
+  /// value() at that δ — the maximiser Newton's method stopped at — returns it.
+  mutable double slope_delta_ = 0.0, slope_value_ = 0.0;
+  mutable bool slope_known_ = false;
 };
 
 /// Orientation-based DisCoverage. Command: heading = δ*, velocity_direction = step = u(δ*),
