@@ -447,13 +447,18 @@ TEST(OrientationStrategy, HeadingTowardASingleFrontierSegment) {
   }
 }
 
+/// A frontier segment 2 m from p in the direction `angle`, across it, of half-length `half`.
+Polyline frontier_across(Vec2 p, double angle, double half) {
+  const Vec2 c = p + 2.0 * Vec2{std::cos(angle), std::sin(angle)};
+  const Vec2 t{-std::sin(angle), std::cos(angle)};
+  return Polyline{c - half * t, c + half * t};
+}
+
 TEST(OrientationStrategy, LocalMaximumIsFollowedGlobalOptionFindsTheLargerLobe) {
   // Remark 4.17 / Fig. 4.24: a short segment toward −π/4, a long one toward 3π/4.
   const Vec2 p{5, 3};
-  auto perpendicular = [&](double angle, double half) {
-    const Vec2 c = p + 2.0 * Vec2{std::cos(angle), std::sin(angle)};
-    const Vec2 t{-std::sin(angle), std::cos(angle)};
-    return Polyline{c - half * t, c + half * t};
+  const auto perpendicular = [&](double angle, double half) {
+    return frontier_across(p, angle, half);
   };
   const WorldSnapshot snap(room(), {perpendicular(-kPi / 4, 0.25), perpendicular(3 * kPi / 4, 1.0)},
                            all_explored(), {p});
@@ -473,10 +478,8 @@ TEST(OrientationStrategy, LocalMaximumIsFollowedGlobalOptionFindsTheLargerLobe) 
 // to the precision the sum of H' allows (its rounding bound over |H''|).
 TEST(OrientationStrategy, LocalSearchReachesTheUphillMaximumFromEveryStart) {
   const Vec2 p{5, 3};
-  auto perpendicular = [&](double angle, double half) {
-    const Vec2 c = p + 2.0 * Vec2{std::cos(angle), std::sin(angle)};
-    const Vec2 t{-std::sin(angle), std::cos(angle)};
-    return Polyline{c - half * t, c + half * t};
+  const auto perpendicular = [&](double angle, double half) {
+    return frontier_across(p, angle, half);
   };
   const WorldSnapshot snap(room(), {perpendicular(-kPi / 4, 0.25), perpendicular(3 * kPi / 4, 1.0),
                                     perpendicular(0.4, 0.1)},
