@@ -36,8 +36,8 @@ class NodeTransform {
   /// answer of path_start's visible case, without its visibility test.
   bool seen(Vec2 q, double& d, double& angle) const {
     const Vec2 e = q - p_;
-    d = dcv::distance(p_, q);
-    if (!(d > 0) || !(norm(e) > 0)) return false;
+    d = norm(e);  // = distance(p, q), bit for bit
+    if (!(d > 0)) return false;
     angle = std::atan2(e.y, e.x);
     return true;
   }
