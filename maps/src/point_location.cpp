@@ -56,11 +56,13 @@ Side locate(Vec2 q, std::span<const Ring> rings) {
 BandedRings::BandedRings(std::span<const Ring> rings) {
   auto data = std::make_shared<Data>();
   Data& d = *data;
-  double y1 = -std::numeric_limits<double>::infinity();
-  d.y0 = std::numeric_limits<double>::infinity();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double x0 = kInf, x1 = -kInf, y1 = -kInf;
+  d.y0 = kInf;
   for (const Ring& ring : rings) {
     for (std::size_t i = 0; i < ring.size(); ++i) {
       d.edges.push_back({ring[i], ring[(i + 1) % ring.size()]});
+      x0 = std::min(x0, ring[i].x), x1 = std::max(x1, ring[i].x);
       d.y0 = std::min(d.y0, ring[i].y);
       y1 = std::max(y1, ring[i].y);
     }
@@ -83,7 +85,7 @@ BandedRings::BandedRings(std::span<const Ring> rings) {
         d.items[fill[k]++] = e;
       }
     }
-    d.build_cells();
+    d.build_cells(x0, x1, d.y0, y1);
   }
   data_ = std::move(data);
 }
@@ -98,29 +100,24 @@ long BandedRings::Data::cell_of(double v, long first, long count) const {
   const double f = std::floor(v * inverse_cell);
   if (!(f >= static_cast<double>(first) - 1.0 && f <= static_cast<double>(first + count))) return -1;
   auto i = static_cast<long>(f);
-  // Scaling by a power of two is exact but for subnormal results: confirm i·h ≤ v < (i + 1)·h by comparisons of
-  // exact doubles, one step either way at most.
+  // Scaling by a power of two is exact but for subnormal results: confirm
+  // i·h ≤ v < (i + 1)·h by comparisons of exact doubles, one step either way at most.
   if (static_cast<double>(i) * cell > v) --i;
   if (static_cast<double>(i + 1) * cell <= v) ++i;
   i -= first;
   return i >= 0 && i < count ? i : -1;
 }
 
-void BandedRings::Data::build_cells() {
+void BandedRings::Data::build_cells(double x0, double x1, double ya, double yb) {
   if (edges.size() < 8) return;
-  double x0 = edges.front().first.x, x1 = x0, ya = edges.front().first.y, yb = ya;
-  for (const auto& [a, b] : edges) {
-    x0 = std::min({x0, a.x, b.x}), x1 = std::max({x1, a.x, b.x});
-    ya = std::min({ya, a.y, b.y}), yb = std::max({yb, a.y, b.y});
-  }
   const double extent = std::max(x1 - x0, yb - ya);
   if (!(extent > 0.0) || !std::isfinite(extent)) return;
   int exponent = 0;
   std::frexp(extent / 32.0, &exponent);  // extent / 32 < 2^exponent: ≤ 33 cells a side
   cell = std::ldexp(1.0, exponent);
   inverse_cell = std::ldexp(1.0, -exponent);
-  const double fx0 = std::floor(std::ldexp(x0, -exponent)), fy0 = std::floor(std::ldexp(ya, -exponent));
-  const double fx1 = std::floor(std::ldexp(x1, -exponent)), fy1 = std::floor(std::ldexp(yb, -exponent));
+  const double fx0 = std::floor(x0 * inverse_cell), fy0 = std::floor(ya * inverse_cell);
+  const double fx1 = std::floor(x1 * inverse_cell), fy1 = std::floor(yb * inverse_cell);
   if (!(fx1 - fx0 < 64.0 && fy1 - fy0 < 64.0)) return;
   // One cell of margin on each side for the one-step corrections of cell_of.
   cell_x0 = static_cast<long>(fx0) - 1, cell_y0 = static_cast<long>(fy0) - 1;

@@ -157,13 +157,12 @@ double maximise(const F& h, const D& dh, const S& slope, double a, double b) {
 /// The maximiser of the parabola through (x0, h0), (x1, h1), (x2, h2), three distinct
 /// abscissae; NaN unless the parabola is concave.
 double parabola_vertex(double x0, double h0, double x1, double h1, double x2, double h2) {
-  const double p = (x1 - x0) * (h1 - h2), q = (x1 - x2) * (h1 - h0);
-  const double denominator = p - q;
-  // Concave ⇔ the second divided difference is negative ⇔ (for x0 < x1 < x2 or reversed)
-  // the sign test below; its vertex x1 − ½·((x1−x0)·p − (x1−x2)·q)/(p − q).
+  // Concave: the second divided difference is negative. The vertex, with
+  // p = (x1−x0)(h1−h2) and q = (x1−x2)(h1−h0): x1 − ½·((x1−x0)·p − (x1−x2)·q)/(p − q).
   const double second = ((h2 - h1) / (x2 - x1) - (h1 - h0) / (x1 - x0)) / (x2 - x0);
-  if (!(second < 0.0) || denominator == 0.0) return std::numeric_limits<double>::quiet_NaN();
-  return x1 - 0.5 * ((x1 - x0) * p - (x1 - x2) * q) / denominator;
+  const double p = (x1 - x0) * (h1 - h2), q = (x1 - x2) * (h1 - h0);
+  if (!(second < 0.0) || p == q) return std::numeric_limits<double>::quiet_NaN();
+  return x1 - 0.5 * ((x1 - x0) * p - (x1 - x2) * q) / (p - q);
 }
 
 }  // namespace
@@ -328,10 +327,10 @@ Command OrientationDisCoverage::do_command(const WorldView& view, std::size_t i)
   const HeadingObjective objective(view, i, parameters_);
   if (objective.node_count() == 0) return fallback_command(view, i, parameters_);
   const double delta0 = view.heading(i);
-  double slope_at_start = 0.0;
-  const double best = parameters_.heading_search == HeadingSearchMode::kLocal
-                          ? objective.local_maximum(delta0, &slope_at_start)
-                          : objective.global_maximum();
+  const bool local = parameters_.heading_search == HeadingSearchMode::kLocal;
+  double slope_at_start = 0.0;  // H'(δ0): the local search computes it on its way
+  const double best =
+      local ? objective.local_maximum(delta0, &slope_at_start) : objective.global_maximum();
   Command c;
   c.mode = RobotMode::kExplore;
   c.frontier_length = share.length;
@@ -339,9 +338,7 @@ Command OrientationDisCoverage::do_command(const WorldView& view, std::size_t i)
   const Vec2 u{std::cos(best), std::sin(best)};
   c.step = u;
   c.velocity_direction = u;
-  c.objective.gradient_norm = std::abs(parameters_.heading_search == HeadingSearchMode::kLocal
-                                           ? slope_at_start
-                                           : objective.derivative(delta0));
+  c.objective.gradient_norm = std::abs(local ? slope_at_start : objective.derivative(delta0));
 
   // H_orient,i(δ*) (4.39)/(4.49) by the same composite Gauss–Legendre sum that the heading
   // search maximises: H is then exactly the maximised value, and a right-hand-side

@@ -63,7 +63,8 @@ class BandedRings {
     Side locate_in_band(Vec2 q) const;
     /// The cell index of v along one axis: ⌊v / h⌋ − first, or −1 outside [0, count).
     long cell_of(double v, long first, long count) const;
-    void build_cells();
+    /// The grid over the rings' bounding box [x0, x1] × [y0, y1].
+    void build_cells(double x0, double x1, double y0, double y1);
   };
   static constexpr signed char kTouched = 2, kUnknown = -1;
   /// Immutable once built (but for the cells' remembered sides): copies share it.
