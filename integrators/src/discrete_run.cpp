@@ -77,12 +77,15 @@ ExplorationResult run_discrete(const RunConfig& config, const MapIndices& indice
       // Sense along the step at spacing ≤ mapping_spacing (the end point included).
       const int pieces = std::max(1, static_cast<int>(std::ceil(longest /
                                                                 config.solver.mapping_spacing)));
+      std::vector<double> times;
+      std::vector<std::vector<Vec2>> along;
       for (int k = 1; k <= pieces; ++k) {
         const double s = static_cast<double>(k) / pieces;
-        std::vector<Vec2> q(p.size());
+        std::vector<Vec2>& q = along.emplace_back(p.size());
         for (std::size_t i = 0; i < p.size(); ++i) q[i] = p[i] + s * (next[i] - p[i]);
-        loop.sense(t + s, q);
+        times.push_back(t + s);
       }
+      loop.sense_along(times, along);
       p = std::move(next);
       t += 1.0;
       ++loop.trace().solver.steps;

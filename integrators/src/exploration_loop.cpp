@@ -98,6 +98,20 @@ bool ExplorationLoop::begin_escape(double t) {
 }
 
 void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
+  std::vector<Ring> batch;
+  collect(t, positions, batch);
+  if (!batch.empty()) explored_.add_all(batch);
+}
+
+void ExplorationLoop::sense_along(const std::vector<double>& times,
+                                  const std::vector<std::vector<Vec2>>& positions) {
+  std::vector<Ring> batch;
+  for (std::size_t k = 0; k < positions.size(); ++k) collect(times.at(k), positions[k], batch);
+  if (!batch.empty()) explored_.add_all(batch);
+}
+
+void ExplorationLoop::collect(double t, const std::vector<Vec2>& positions,
+                              std::vector<Ring>& batch) {
   // A robot that has moved less than mapping_spacing/100 since it last sensed is not sensed
   // again: its new polygon would differ from the last one by slivers, and unions of nearly
   // identical polygons are the slowest case of the overlay (a converged coverage run spent
@@ -108,9 +122,8 @@ void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
     failed_at_.assign(positions.size(), std::nullopt);
   }
   if (last_sensed_.size() != positions.size()) last_sensed_.assign(positions.size(), std::nullopt);
-  // Without an observer the robots' polygons of this instant go in as one batch
-  // (ExploredSet::add_all: the same set, each tile's frontier recomputed once).
-  std::vector<Ring> batch;
+  // Without an observer the robots' polygons go in as one batch (ExploredSet::add_all: the
+  // same set, each tile's frontier recomputed once).
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const Vec2 p = positions[i];
     if (last_sensed_[i] && distance(*last_sensed_[i], p) < skip) continue;
@@ -126,7 +139,6 @@ void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
     explored_.add(sensed);
     observer_(MappingUpdate{t, robot_id(i), p, explored_});
   }
-  if (!batch.empty()) explored_.add_all(batch);
 }
 
 void ExplorationLoop::rebuild(double t, const std::vector<Vec2>& positions) {

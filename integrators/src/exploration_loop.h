@@ -42,6 +42,12 @@ class ExplorationLoop {
   /// least mapping_spacing/100 since it last sensed (or has never sensed); the observer
   /// sees each update, at time t.
   void sense(double t, const std::vector<Vec2>& positions);
+  /// sense(times[k], positions[k]) for k = 0, 1, … in order, with the polygons of all the
+  /// instants added as one batch (ExploredSet::add_all: the same unions in the same order,
+  /// each touched tile refreshed once): a discrete step's points along the path, between
+  /// which nothing reads the explored set.
+  void sense_along(const std::vector<double>& times,
+                   const std::vector<std::vector<Vec2>>& positions);
   /// New snapshot at `positions` (time t): records fallback/resume switches (a share
   /// becoming empty / non-empty), milestones, updates the stall watch and the headings.
   void rebuild(double t, const std::vector<Vec2>& positions);
@@ -160,6 +166,9 @@ class ExplorationLoop {
   // Stall watch: the last progress checkpoint.
   double check_t_ = 0.0;
   double check_area_ = 0.0;  ///< explored area (m²) at the checkpoint
+  /// The polygons of robots that moved far enough (sense's rule) into `batch`, or to the
+  /// explored set at once with an observer.
+  void collect(double t, const std::vector<Vec2>& positions, std::vector<Ring>& batch);
   std::vector<std::optional<Vec2>> last_sensed_;  ///< per robot, where it last sensed
   std::vector<Vec2> check_positions_;
   int check_perturbations_ = 0;
