@@ -98,20 +98,28 @@ bool ExplorationLoop::begin_escape(double t) {
 }
 
 void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
-  std::vector<Ring> batch;
-  collect(t, positions, batch);
-  if (!batch.empty()) explored_.add_all(batch);
+  sense_along({t}, {positions});
 }
 
 void ExplorationLoop::sense_along(const std::vector<double>& times,
                                   const std::vector<std::vector<Vec2>>& positions) {
   std::vector<Ring> batch;
-  for (std::size_t k = 0; k < positions.size(); ++k) collect(times.at(k), positions[k], batch);
-  if (!batch.empty()) explored_.add_all(batch);
+  std::vector<MappingUpdateSite> sites;
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    collect(times.at(k), positions[k], batch, sites);
+  }
+  if (batch.empty()) return;
+  explored_.add_all(batch);
+  // The observer sees the batch's updates in order, each with the set after the batch: the
+  // run is the same with or without an observer (ExploredSet::add_all rounds a batch's
+  // unions differently from a sequence of add() calls).
+  if (observer_) {
+    for (const MappingUpdateSite& u : sites) observer_(MappingUpdate{u.t, u.robot, u.position, explored_});
+  }
 }
 
 void ExplorationLoop::collect(double t, const std::vector<Vec2>& positions,
-                              std::vector<Ring>& batch) {
+                              std::vector<Ring>& batch, std::vector<MappingUpdateSite>& sites) {
   // A robot that has moved less than mapping_spacing/100 since it last sensed is not sensed
   // again: its new polygon would differ from the last one by slivers, and unions of nearly
   // identical polygons are the slowest case of the overlay (a converged coverage run spent
@@ -122,8 +130,6 @@ void ExplorationLoop::collect(double t, const std::vector<Vec2>& positions,
     failed_at_.assign(positions.size(), std::nullopt);
   }
   if (last_sensed_.size() != positions.size()) last_sensed_.assign(positions.size(), std::nullopt);
-  // Without an observer the robots' polygons go in as one batch (ExploredSet::add_all: the
-  // same set, each tile's frontier recomputed once).
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const Vec2 p = positions[i];
     if (last_sensed_[i] && distance(*last_sensed_[i], p) < skip) continue;
@@ -132,12 +138,8 @@ void ExplorationLoop::collect(double t, const std::vector<Vec2>& positions,
     last_sensed_[i] = p;
     ++trace_.solver.mapping_updates;
     if (config_.record_mapping_log) pending_sensed_.push_back({robot_id(i), p});
-    if (!observer_) {
-      batch.push_back(std::move(sensed));
-      continue;
-    }
-    explored_.add(sensed);
-    observer_(MappingUpdate{t, robot_id(i), p, explored_});
+    batch.push_back(std::move(sensed));
+    if (observer_) sites.push_back({t, robot_id(i), p});
   }
 }
 

@@ -39,13 +39,13 @@ class ExplorationLoop {
   const std::vector<double>& headings() const { return headings_; }
 
   /// S ← S ∪ V*_r(p_i) for every robot (Def. 2.11, sagitta from the config) that has moved at
-  /// least mapping_spacing/100 since it last sensed (or has never sensed); the observer
-  /// sees each update, at time t.
+  /// least mapping_spacing/100 since it last sensed (or has never sensed), the polygons
+  /// added as one batch (ExploredSet::add_all); the observer then sees each update, at time
+  /// t, in robot order.
   void sense(double t, const std::vector<Vec2>& positions);
-  /// sense(times[k], positions[k]) for k = 0, 1, … in order, with the polygons of all the
-  /// instants added as one batch (ExploredSet::add_all: the same unions in the same order,
-  /// each touched tile refreshed once): a discrete step's points along the path, between
-  /// which nothing reads the explored set.
+  /// sense(times[k], positions[k]) for k = 0, 1, … with the polygons of all the instants in
+  /// one batch: a discrete step's points along the path, between which nothing reads the
+  /// explored set (each tile meets the batch in one clip and one union).
   void sense_along(const std::vector<double>& times,
                    const std::vector<std::vector<Vec2>>& positions);
   /// New snapshot at `positions` (time t): records fallback/resume switches (a share
@@ -166,9 +166,16 @@ class ExplorationLoop {
   // Stall watch: the last progress checkpoint.
   double check_t_ = 0.0;
   double check_area_ = 0.0;  ///< explored area (m²) at the checkpoint
-  /// The polygons of robots that moved far enough (sense's rule) into `batch`, or to the
-  /// explored set at once with an observer.
-  void collect(double t, const std::vector<Vec2>& positions, std::vector<Ring>& batch);
+  /// Where and when one polygon of a batch was sensed, for the observer.
+  struct MappingUpdateSite {
+    double t = 0.0;
+    std::size_t robot = 0;
+    Vec2 position{};
+  };
+  /// The polygons of the robots that moved far enough (sense's rule) into `batch`, and with
+  /// an observer their sites into `sites`.
+  void collect(double t, const std::vector<Vec2>& positions, std::vector<Ring>& batch,
+               std::vector<MappingUpdateSite>& sites);
   std::vector<std::optional<Vec2>> last_sensed_;  ///< per robot, where it last sensed
   std::vector<Vec2> check_positions_;
   int check_perturbations_ = 0;

@@ -334,7 +334,14 @@ void ExploredSet::add_all(const std::vector<Ring>& sensed) {
   for (const Ring& ring : sensed) {
     pushed.push_back(explored::pushed_polygon(ring, *m.classifier, m.eta, *m.lattice));
   }
-  std::vector<std::size_t> touched;
+  // Each tile meets the batch's polygons once: their pieces, clamped outside its box, are
+  // clipped to it in one Clipper pass (non-zero fill: the union of the pieces; every path is
+  // a Clipper result, outer rings counter-clockwise and holes clockwise) and that is united
+  // with the tile's U in one more. Per polygon and tile this was a clip and a union, each a
+  // sweep over all of U's vertices in the tile.
+  std::vector<cl::Paths> pieces(m.tiles.size());
+  std::vector<char> is_met(m.tiles.size(), 0);
+  std::vector<std::size_t> met;
   for (const explored::PushedPolygon& p : pushed) {
     const std::size_t ix0 = m.tile_index(p.lo.x - m.overlap, m.xs);
     const std::size_t ix1 = m.tile_index(p.hi.x + m.overlap, m.xs);
@@ -343,26 +350,33 @@ void ExploredSet::add_all(const std::vector<Ring>& sensed) {
     for (std::size_t iy = iy0; iy <= iy1; ++iy) {
       for (std::size_t ix = ix0; ix <= ix1; ++ix) {
         const std::size_t k = iy * m.nx + ix;
-        Tile& t = m.tiles[k];
+        const Tile& t = m.tiles[k];
         if (t.kind == TileKind::kAllBlocked) continue;
-        const cl::Paths piece = explored::intersection_of(
-            explored::clamped_outside(
-                explored::translated(p.paths, p.origin.X - t.origin.X, p.origin.Y - t.origin.Y),
-                t.expanded[0], t.expanded[2]),
-            {t.expanded});
-        if (piece.empty()) continue;
-        cl::Paths grown = explored::union_of(t.u, piece, *m.lattice);
-        // A piece already inside U leaves Clipper's union as it was: the tile's frontier,
-        // area and point location (refresh, a function of U alone) stay the same.
-        if (grown == t.u) continue;
-        t.u = std::move(grown);
-        touched.push_back(k);
+        if (!is_met[k]) {
+          is_met[k] = 1;
+          met.push_back(k);
+        }
+        cl::Paths clamped = explored::clamped_outside(
+            explored::translated(p.paths, p.origin.X - t.origin.X, p.origin.Y - t.origin.Y),
+            t.expanded[0], t.expanded[2]);
+        for (cl::Path& path : clamped) pieces[k].push_back(std::move(path));
       }
     }
     ++m.updates;
   }
-  std::sort(touched.begin(), touched.end());
-  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  std::sort(met.begin(), met.end());
+  std::vector<std::size_t> touched;
+  for (const std::size_t k : met) {
+    Tile& t = m.tiles[k];
+    const cl::Paths piece = explored::intersection_of(pieces[k], {t.expanded});
+    if (piece.empty()) continue;
+    cl::Paths grown = explored::union_of(t.u, piece, *m.lattice);
+    // A piece already inside U leaves Clipper's union as it was: the tile's frontier,
+    // area and point location (refresh, a function of U alone) stay the same.
+    if (grown == t.u) continue;
+    t.u = std::move(grown);
+    touched.push_back(k);
+  }
   for (const std::size_t k : touched) m.refresh(m.tiles[k]);
 }
 

@@ -6,6 +6,7 @@
 #include "dcv/engine/explored/explored_set.h"
 
 #include <gtest/gtest.h>
+#include <polyclipping/clipper.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -389,6 +390,79 @@ TEST(ExploredSet, RayCastSweepAroundObstacleStaysValid) {
   EXPECT_GT(s.explored_fraction(), 0.999);
   EXPECT_LE(s.explored_fraction(), 1.0);
   expect_frontier_off_walls(map, s);
+}
+
+/// Area of the symmetric difference of two explored sets' polygons, m² (Clipper on the
+/// sets' common lattice, whose points the polygons' vertices are exactly).
+double symmetric_difference_area(const ExploredSet& a, const ExploredSet& b) {
+  namespace cl = ClipperLib;
+  const double unit = a.lattice_unit();
+  const auto paths = [unit](const ExploredSet& s) {
+    cl::Paths out;
+    const auto add = [&](const Ring& ring) {
+      cl::Path& path = out.emplace_back();
+      for (Vec2 v : ring) {
+        path.push_back({static_cast<cl::cInt>(std::llround(v.x / unit)),
+                        static_cast<cl::cInt>(std::llround(v.y / unit))});
+      }
+    };
+    for (const ExploredPolygon& p : s.polygons()) {
+      add(p.outer);
+      for (const Ring& hole : p.holes) add(hole);
+    }
+    return out;
+  };
+  cl::Clipper clipper;
+  clipper.AddPaths(paths(a), cl::ptSubject, true);
+  clipper.AddPaths(paths(b), cl::ptClip, true);
+  cl::Paths x;
+  clipper.Execute(cl::ctXor, x, cl::pftNonZero, cl::pftNonZero);
+  double area = 0.0;
+  for (const cl::Path& path : x) area += cl::Area(path);
+  return std::abs(area) * unit * unit;
+}
+
+// add_all is the same set as the sequence of add() calls, up to where the rounding of new
+// vertices to the lattice falls: three robots' paths around the obstacle, sensed every 5 cm
+// and added in batches of 12 (a discrete step's 4 points each), against one by one. The
+// symmetric difference must stay within the rounding bound (lattice unit × the perimeters
+// of the polygons added); a batch clip with even-odd fill (overlapping pieces cancel) or a
+// dropped piece misses it by orders of magnitude.
+TEST(ExploredSet, BatchIsTheSameSetAsOneByOne) {
+  const PolygonMap map = room_with_obstacle();
+  const std::vector<std::vector<Vec2>> paths = {
+      {{1, 1}, {9, 1}, {9, 7}}, {{1, 7}, {3.5, 2}, {8, 2.5}}, {{5, 7.5}, {7, 4}, {5, 0.5}}};
+  ExploredSet one_by_one(map), batched(map);
+  std::vector<Ring> batch;
+  double perimeters = 0.0;
+  std::size_t added = 0;
+  for (int k = 0; k <= 160; ++k) {
+    for (const std::vector<Vec2>& path : paths) {
+      const double s = 0.05 * k;  // arc length along the path
+      const double first = distance(path[0], path[1]);
+      const Vec2 p = s <= first ? path[0] + (s / first) * (path[1] - path[0])
+                                : path[1] + std::min(1.0, (s - first) / distance(path[1], path[2])) *
+                                                (path[2] - path[1]);
+      Ring sensed = ray_cast_polygon(map, p, 2.0, 256);
+      for (std::size_t j = 0; j < sensed.size(); ++j) perimeters += distance(sensed[j], sensed[(j + 1) % sensed.size()]);
+      one_by_one.add(sensed);
+      batch.push_back(std::move(sensed));
+      ++added;
+    }
+    if (batch.size() == 12 || k == 160) {
+      batched.add_all(batch);
+      batch.clear();
+      ASSERT_TRUE(batched.is_valid()) << batched.validity_diagnostic();
+    }
+  }
+  EXPECT_EQ(batched.update_count(), added);
+  EXPECT_EQ(one_by_one.update_count(), added);
+  const double bound = batched.lattice_unit() * perimeters;
+  EXPECT_GT(one_by_one.explored_fraction(), 0.5);
+  EXPECT_NEAR(batched.explored_area(), one_by_one.explored_area(), bound);
+  EXPECT_LE(symmetric_difference_area(batched, one_by_one), bound);
+  EXPECT_NEAR(batched.frontier_length(), one_by_one.frontier_length(), 1e-6);
+  expect_frontier_off_walls(map, batched);
 }
 
 // --- frontier ownership ------------------------------------------------------------------

@@ -24,7 +24,9 @@ struct ExplorationResult {
 
 /// One mapping update S ← S ∪ V*_r(p_i) (Def. 2.11), seen right after it was made: the time,
 /// the robot, the position it sensed from (a point of the robot's path, in Q_ε) and the
-/// explored set after the update. Valid only during the observer's call.
+/// explored set after the batch that made it (the robots' polygons of one instant, or of the
+/// points along one discrete step, are added together). Valid only during the observer's
+/// call.
 struct MappingUpdate {
   double t = 0.0;
   std::size_t robot = 0;

@@ -85,10 +85,13 @@ class ExploredSet {
   /// \throws std::invalid_argument if `sensed` has < 3 vertices, a non-finite coordinate,
   /// or non-positive signed area.
   void add(const Ring& sensed);
-  /// add() of every ring in order, with each touched tile's derived data (area, frontier,
-  /// point location) recomputed once at the end instead of after every ring: the same set
-  /// as the sequence of add() calls (the same unions in the same order), cheaper when the
-  /// rings overlap the same tiles (the robots' sensing at one instant, a path's samples).
+  /// S ← S ∪ (the union of the rings), each ring checked as by add() before the set changes.
+  /// Each tile the rings overlap meets them once: their pieces in it are clipped to it in
+  /// one Clipper pass and united with its U in one more, and its derived data (area,
+  /// frontier, point location) are recomputed once. The same set as the sequence of add()
+  /// calls up to the rounding of new vertices to the lattice (≤ √2/2 unit each, at other
+  /// places than the sequence's), and much cheaper when the rings overlap the same tiles
+  /// (the robots' sensing at one instant, the points along a path).
   void add_all(const std::vector<Ring>& sensed);
 
   /// |S|, m² (numerical: double-precision polygon areas, relative error ~1e-12).
