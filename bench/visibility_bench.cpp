@@ -85,6 +85,23 @@ void BM_LimitedVisibility(benchmark::State& state) {
   label(state);
 }
 
+/// Baseline: the exact TEV polygon (Epeck) cut by the same disk clip, the r-limited set as it
+/// was computed before the range-limited expansion (docs/visibility.md).
+void BM_LimitedVisibilityExactTevBaseline(benchmark::State& state) {
+  const Scene& s = scene(static_cast<int>(state.range(0)));
+  std::size_t i = 0, vertices = 0;
+  for (auto _ : state) {
+    const Vec2 q = s.points[i++ % s.points.size()];
+    const Ring vis = s.visibility.visibility_polygon(q);
+    const LimitedVisibility lv = clip_star_polygon_to_disk(
+        vis, std::vector<EdgeKind>(vis.size(), EdgeKind::kWall), q, 2.0, 1e-3);
+    vertices += lv.ring.size();
+    benchmark::DoNotOptimize(lv.ring.data());
+  }
+  state.counters["vertices"] = static_cast<double>(vertices) / static_cast<double>(state.iterations());
+  label(state);
+}
+
 /// Baseline: the TEV polygon intersected with a 64-gon disk by CGAL's exact boolean operation.
 void BM_LimitedVisibilityBooleanBaseline(benchmark::State& state) {
   using Polygon = CGAL::Polygon_2<Kernel>;
@@ -137,6 +154,7 @@ void BM_ContractedDomainUnlimited(benchmark::State& state) {
 
 BENCHMARK(BM_VisibilityPolygon)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LimitedVisibility)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LimitedVisibilityExactTevBaseline)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LimitedVisibilityBooleanBaseline)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ContractedDomain)
     ->Args({0, 0})

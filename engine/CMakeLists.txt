@@ -13,6 +13,7 @@ add_library(dcv_engine
   src/visibility/map_segments.cpp
   src/visibility/visibility.cpp
   src/visibility/visibility_clip.cpp
+  src/visibility/visibility_expansion.cpp
   src/visibility/contracted_visibility.cpp
   src/visibility/contracted_visibility_envelope.cpp
   # geodesic: point-to-point visibility, geodesic distance, distance to frontier

@@ -48,6 +48,7 @@ dcv_add_test_suite(dcv_engine_tests LABEL unit TIMEOUT 120
     engine/domains/star_domain_test.cpp
     engine/visibility/visibility_test.cpp
     engine/visibility/contracted_visibility_test.cpp
+    engine/visibility/visibility_expansion_test.cpp
     engine/geodesic/geodesic_test.cpp
     engine/geodesic/arc_runs_test.cpp
     engine/geodesic/voronoi_test.cpp

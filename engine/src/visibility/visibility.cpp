@@ -12,11 +12,13 @@
 
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "dcv/maps/kernel.h"
 #include "visibility/map_segments.h"
+#include "visibility/visibility_expansion.h"
 
 namespace dcv {
 namespace {
@@ -47,6 +49,12 @@ struct VisibilityIndex::Impl {
     label_free_faces();
     locator.attach(arrangement);
     tev.attach(arrangement);
+    try {
+      expansion.emplace(segments.segments());
+    } catch (const std::runtime_error&) {
+      // Segments that cross, or a triangle whose side is undecided: limited_visibility
+      // then uses the exact CGAL polygon, as visibility_polygon does.
+    }
   }
 
   /// A bounded face is free space iff a halfedge of its outer boundary (the face lies to
@@ -141,6 +149,7 @@ struct VisibilityIndex::Impl {
   PointLocation locator;
   mutable std::mutex tev_mutex;
   mutable TevVisibility tev;
+  std::optional<detail::TriangularExpansion> expansion;  ///< for limited_visibility
 };
 
 VisibilityIndex::VisibilityIndex(const PolygonMap& map) : impl_(std::make_unique<Impl>(map)) {}
@@ -176,6 +185,15 @@ Side VisibilityIndex::visibility_side(Vec2 q, Vec2 x) const {
 LimitedVisibility VisibilityIndex::limited_visibility(Vec2 q, double r, double sagitta) const {
   if (!(r > 0.0) || !(sagitta > 0.0))
     throw std::invalid_argument("limited_visibility: r and sagitta must be positive");
+  if (impl_->expansion) {
+    // The range-limited triangular expansion: the same combinatorics as the exact polygon
+    // within r, its new vertices constructed in double (visibility_expansion.h).
+    if (const Side side = impl_->segments.locate(q); side != Side::kInside) {
+      throw VisibilityQueryError(q, side, describe(q, side));
+    }
+    const LimitedVisibility star = impl_->expansion->star_polygon(q, r);
+    return clip_star_polygon_to_disk(star.ring, star.kinds, q, r, sagitta);
+  }
   const std::vector<Point> exact = impl_->exact_visibility(q);
   Ring ring;
   ring.reserve(exact.size());

@@ -5,7 +5,9 @@
 ///
 /// Exact: the classification of query points (`locate`), the visibility region itself
 /// (CGAL triangular-expansion visibility on Epeck, `visibility_side` decides on the exact
-/// region). Rounded: the returned rings are the exact vertices rounded to double.
+/// region). Rounded: the returned rings are the exact vertices rounded to double; in the
+/// r-limited set, the points where a ray through a map vertex meets a wall are constructed
+/// in double (a few ulps from the exact point).
 /// Approximated: the circular arcs of the r-limited set are replaced by inscribed chords
 /// whose sagitta is at most the requested tolerance (so the returned polygon is a subset
 /// of the true r-limited set, up to rounding of its vertices).
@@ -83,7 +85,10 @@ class VisibilityIndex {
   Side visibility_side(Vec2 q, Vec2 x) const;
 
   /// The r-limited visibility set V(q) ∩ disk(q, r) (Def. 2.11), obtained by walking the
-  /// edges of V(q) and cutting them with the circle; each circular arc is replaced by
+  /// edges of V(q) and cutting them with the circle. V(q) within r comes from a
+  /// range-limited triangular expansion whose decisions are exact predicates on the map's
+  /// vertices and whose new vertices are constructed in double (docs/visibility.md; the
+  /// exact CGAL polygon if the map cannot be triangulated so). Each circular arc is replaced by
   /// chords inscribed in the circle, equal in angle, with sagitta r(1 − cos(α/2)) ≤
   /// `sagitta` (and α ≤ 2π/3), so the polygon is contained in the true set up to vertex
   /// rounding. Chord and cut vertices lie on the circle up to rounding (~1e-15 r).
