@@ -181,7 +181,7 @@ void read_state_file(FieldState& s, const std::string& file) {
     rings.push_back(s.indices->visibility().limited_visibility_polygon(
         sensed[k], s.config.sensing_range, s.config.sagitta));
   }
-  if (!rings.empty()) s.explored->add_all(rings);
+  if (!rings.empty()) s.explored->add_all(rings, sensed);
   s.snapshot = std::make_unique<WorldSnapshot>(
       WorldSnapshot::from_explored_set(*s.indices, *s.explored, s.positions));
   s.view_snapshot = s.snapshot.get();

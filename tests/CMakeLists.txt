@@ -67,6 +67,8 @@ dcv_add_test_suite(dcv_engine_tests LABEL unit TIMEOUT 120
     engine/strategies/frontier_cells_test.cpp
     engine/strategies/critical_point_test.cpp
   LIBS dcv::engine PkgConfig::POLYCLIPPING Boost::headers)
+# The explored set's private headers (engine/src/explored/*.h) include each other from there.
+target_include_directories(dcv_engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 
 dcv_add_test_suite(dcv_integrators_tests LABEL scenario TIMEOUT 300
   SOURCES

@@ -16,12 +16,14 @@ MappingLogReplay::MappingLogReplay(const RunConfig& config, const MapIndices& in
 
 void MappingLogReplay::add_sensed(const MappingLogEntry& entry) {
   std::vector<Ring> batch;
+  std::vector<Vec2> seen_from;
   batch.reserve(entry.sensed.size());
   for (const MappingLogSensing& s : entry.sensed) {
     batch.push_back(indices_->visibility().limited_visibility_polygon(
         s.position, config_->sensing_range, config_->sagitta));
+    seen_from.push_back(s.position);
   }
-  if (!batch.empty()) explored_.add_all(batch);
+  if (!batch.empty()) explored_.add_all(batch, seen_from);
 }
 
 void MappingLogReplay::advance_to(std::size_t j) {

@@ -104,12 +104,13 @@ void ExplorationLoop::sense(double t, const std::vector<Vec2>& positions) {
 void ExplorationLoop::sense_along(const std::vector<double>& times,
                                   const std::vector<std::vector<Vec2>>& positions) {
   std::vector<Ring> batch;
+  std::vector<Vec2> seen_from;
   std::vector<MappingUpdateSite> sites;
   for (std::size_t k = 0; k < positions.size(); ++k) {
-    collect(times.at(k), positions[k], batch, sites);
+    collect(times.at(k), positions[k], batch, seen_from, sites);
   }
   if (batch.empty()) return;
-  explored_.add_all(batch);
+  explored_.add_all(batch, seen_from);
   // The observer sees the batch's updates in order, each with the set after the batch: the
   // run is the same with or without an observer (ExploredSet::add_all rounds a batch's
   // unions differently from a sequence of add() calls).
@@ -119,7 +120,8 @@ void ExplorationLoop::sense_along(const std::vector<double>& times,
 }
 
 void ExplorationLoop::collect(double t, const std::vector<Vec2>& positions,
-                              std::vector<Ring>& batch, std::vector<MappingUpdateSite>& sites) {
+                              std::vector<Ring>& batch, std::vector<Vec2>& seen_from,
+                              std::vector<MappingUpdateSite>& sites) {
   // A robot that has moved less than mapping_spacing/100 since it last sensed is not sensed
   // again: its new polygon would differ from the last one by slivers, and unions of nearly
   // identical polygons are the slowest case of the overlay (a converged coverage run spent
@@ -139,6 +141,7 @@ void ExplorationLoop::collect(double t, const std::vector<Vec2>& positions,
     ++trace_.solver.mapping_updates;
     if (config_.record_mapping_log) pending_sensed_.push_back({robot_id(i), p});
     batch.push_back(std::move(sensed));
+    seen_from.push_back(p);
     if (observer_) sites.push_back({t, robot_id(i), p});
   }
 }

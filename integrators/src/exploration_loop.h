@@ -172,10 +172,11 @@ class ExplorationLoop {
     std::size_t robot = 0;
     Vec2 position{};
   };
-  /// The polygons of the robots that moved far enough (sense's rule) into `batch`, and with
-  /// an observer their sites into `sites`.
+  /// The polygons of the robots that moved far enough (sense's rule) into `batch`, the
+  /// points they were sensed from into `seen_from`, and with an observer their sites into
+  /// `sites`.
   void collect(double t, const std::vector<Vec2>& positions, std::vector<Ring>& batch,
-               std::vector<MappingUpdateSite>& sites);
+               std::vector<Vec2>& seen_from, std::vector<MappingUpdateSite>& sites);
   std::vector<std::optional<Vec2>> last_sensed_;  ///< per robot, where it last sensed
   std::vector<Vec2> check_positions_;
   int check_perturbations_ = 0;

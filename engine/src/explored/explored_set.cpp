@@ -326,13 +326,19 @@ ExploredSet& ExploredSet::operator=(ExploredSet&&) noexcept = default;
 
 void ExploredSet::add(const Ring& sensed) { add_all({sensed}); }
 
-void ExploredSet::add_all(const std::vector<Ring>& sensed) {
+void ExploredSet::add_all(const std::vector<Ring>& sensed) { add_all(sensed, {}); }
+
+void ExploredSet::add_all(const std::vector<Ring>& sensed, const std::vector<Vec2>& seen_from) {
+  if (!seen_from.empty() && seen_from.size() != sensed.size()) {
+    throw std::invalid_argument("ExploredSet::add_all: one sensing point per ring, or none");
+  }
   Impl& m = *impl_;
   std::vector<explored::PushedPolygon> pushed;
   pushed.reserve(sensed.size());
   // Every ring is checked (and may throw) before the set changes.
-  for (const Ring& ring : sensed) {
-    pushed.push_back(explored::pushed_polygon(ring, *m.classifier, m.eta, *m.lattice));
+  for (std::size_t i = 0; i < sensed.size(); ++i) {
+    pushed.push_back(explored::pushed_polygon(sensed[i], *m.classifier, m.eta, *m.lattice,
+                                              seen_from.empty() ? nullptr : &seen_from[i]));
   }
   // Each tile meets the batch's polygons once: their pieces, clamped outside its box, are
   // clipped to it in one Clipper pass (non-zero fill: the union of the pieces; every path is

@@ -21,7 +21,39 @@ Vec2 wall_normal(const WallEdge& w) {
 }
 
 
+// GCC's and Clang's 128-bit integer (an extension: exact products of lattice coordinates,
+// which Clipper keeps below 2^62).
+__extension__ using Int128 = __int128;
+
+/// Exact sign of cross(b − a, c − a) on lattice points (128-bit products).
+int orientation(const cl::IntPoint& a, const cl::IntPoint& b, const cl::IntPoint& c) {
+  const Int128 d = static_cast<Int128>(b.X - a.X) * (c.Y - a.Y) -
+                   static_cast<Int128>(b.Y - a.Y) * (c.X - a.X);
+  return (d > 0) - (d < 0);
+}
+
 }  // namespace
+
+bool winds_once_around(const cl::Path& path, const cl::IntPoint& c) {
+  int winding = 0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const cl::IntPoint& a = path[i];
+    const cl::IntPoint& b = path[(i + 1) % path.size()];
+    const int turn = orientation(c, a, b);
+    if (turn < 0) return false;
+    if (turn == 0 && std::min(a.X, b.X) <= c.X && c.X <= std::max(a.X, b.X) &&
+        std::min(a.Y, b.Y) <= c.Y && c.Y <= std::max(a.Y, b.Y)) {
+      return false;  // c on the edge (or the edge is a point at c)
+    }
+    // Winding number by signed crossings of the ray from c in +x (Sunday's rule).
+    if (a.Y <= c.Y) {
+      if (b.Y > c.Y && turn > 0) ++winding;
+    } else if (b.Y <= c.Y && turn < 0) {
+      --winding;
+    }
+  }
+  return winding == 1;
+}
 
 WallClassifier::WallClassifier(std::vector<WallEdge> walls, double cell_size, double tolerance)
     : walls_(std::move(walls)), tolerance_(tolerance), cell_size_(cell_size) {
@@ -78,7 +110,7 @@ int WallClassifier::wall_of(Vec2 a, Vec2 b) const {
 }
 
 PushedPolygon pushed_polygon(const Ring& sensed, const WallClassifier& walls, double eta,
-                             const Lattice& lattice) {
+                             const Lattice& lattice, const Vec2* seen_from) {
   const std::size_t n = sensed.size();
   if (n < 3) throw std::invalid_argument("ExploredSet::add: sensed ring has fewer than 3 vertices");
   for (Vec2 v : sensed) {
@@ -143,6 +175,19 @@ PushedPolygon pushed_polygon(const Ring& sensed, const WallClassifier& walls, do
   for (Vec2 p : out) {
     result.lo = {std::min(result.lo.x, p.x), std::min(result.lo.y, p.y)};
     result.hi = {std::max(result.hi.x, p.x), std::max(result.hi.y, p.y)};
+  }
+  // The pushed ring differs from the sensed ring by one counter-clockwise loop per strip and
+  // per bevel, and at a mitre by a clockwise loop inside the overlap of two strips, so its
+  // winding number is at least 1 on the sensed ring and on every strip. If it winds once
+  // around the sensing point without turning back (exact check), its winding number is
+  // only 0 or 1, and its region alone is the union below — without the overlay, up to
+  // slivers of a lattice unit where a bevel of nearly collinear walls rounds inside out.
+  if (seen_from != nullptr) {
+    cl::Path ring = lattice.to_path(out, result.origin);
+    if (winds_once_around(ring, lattice.to_lattice(*seen_from, result.origin))) {
+      result.paths.push_back(std::move(ring));
+      return result;
+    }
   }
   // Subject: the sensed ring and the strips, all counter-clockwise (positive fill); clip: the
   // pushed ring, whose degenerate loops may wind either way (non-zero fill). Their union.

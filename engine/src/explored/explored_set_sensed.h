@@ -31,6 +31,13 @@ class WallClassifier {
   std::vector<std::vector<int>> cells_;
 };
 
+/// True iff the closed lattice path never turns clockwise as seen from c (every edge has
+/// orientation ≥ 0 with c), passes nowhere through c, and winds exactly once around it: its
+/// direction from c then sweeps every angle once, so its non-zero region is bounded by one
+/// radial function of the angle and has winding number 1 (edges along a ray from c are
+/// steps or zero-area spikes of it). Exact (128-bit orientations).
+bool winds_once_around(const cl::Path& path, const cl::IntPoint& c);
+
 /// A pushed sensed polygon on the lattice, in the frame of `origin` (lattice coordinates
 /// minus origin), with its bounding box in metres.
 struct PushedPolygon {
@@ -45,9 +52,13 @@ struct PushedPolygon {
 /// ring, the sensed ring and one strip per wall edge: always a valid polygon set containing
 /// the sensed ring, also where the pushed ring degenerates (wall edges shorter than η at a
 /// needle). A ring that crosses itself contributes its non-zero winding region.
+/// With `seen_from` (a point the ring is star-shaped around, e.g. the sensing position of an
+/// r-limited visibility polygon), a pushed ring that winds exactly once around it without
+/// turning back (checked exactly on the lattice) is that union by itself and is returned
+/// without the overlay.
 /// \throws std::invalid_argument if the ring has < 3 vertices, a non-finite coordinate or
 /// non-positive signed area.
 PushedPolygon pushed_polygon(const Ring& sensed, const WallClassifier& walls, double eta,
-                             const Lattice& lattice);
+                             const Lattice& lattice, const Vec2* seen_from = nullptr);
 
 }  // namespace dcv::explored

@@ -3,6 +3,7 @@
 // paths' intersection with the box unchanged — the same set, and almost always Clipper's same
 // output paths.
 #include "../../../engine/src/explored/explored_set_lattice.h"
+#include "../../../engine/src/explored/explored_set_sensed.h"
 
 #include <gtest/gtest.h>
 
@@ -146,6 +147,31 @@ TEST(ClampedOutside, FarRunCollapsesOntoTheGrownBox) {
   for (const cl::IntPoint& v : reduced[0]) EXPECT_EQ(v.X, -1);
   EXPECT_LE(reduced[0].size(), 2U);
   EXPECT_TRUE(intersection_of(reduced, {box_path(lo, hi)}).empty());
+}
+
+// The check that lets the wall push skip its overlay (pushed_polygon with a sensing point):
+// a lattice ring winds once around c without turning back.
+TEST(WindsOnceAround, StarShapedRingsOnlyAndNotThroughTheCentre) {
+  const cl::IntPoint c{0, 0};
+  const cl::Path square{{-10, -10}, {10, -10}, {10, 10}, {-10, 10}};
+  EXPECT_TRUE(winds_once_around(square, c));
+  EXPECT_FALSE(winds_once_around(cl::Path(square.rbegin(), square.rend()), c));  // clockwise
+  EXPECT_FALSE(winds_once_around(square, {20, 0}));                               // outside
+  EXPECT_FALSE(winds_once_around(square, {10, 3}));                               // on an edge
+  EXPECT_FALSE(winds_once_around(square, {10, 10}));                              // on a vertex
+  // Twice round: every turn counter-clockwise, winding 2.
+  cl::Path twice = square;
+  twice.insert(twice.end(), square.begin(), square.end());
+  EXPECT_FALSE(winds_once_around(twice, c));
+  // A radial step (an occlusion edge) and a zero-area spike along a ray are fine.
+  EXPECT_TRUE(winds_once_around({{-10, -10}, {10, -10}, {10, 0}, {20, 0}, {20, 10}, {-10, 10}}, c));
+  EXPECT_TRUE(winds_once_around({{-10, -10}, {10, -10}, {10, 5}, {30, 15}, {10, 5}, {-10, 10}}, c));
+  // One step back clockwise as seen from c (a pushed vertex that overtook its neighbour).
+  EXPECT_FALSE(winds_once_around({{-10, -10}, {10, -10}, {10, 5}, {12, 4}, {10, 10}, {-10, 10}}, c));
+  // Orientations beyond 64 bits: coordinates near Clipper's 2^62 range.
+  const cl::cInt big = cl::cInt{1} << 61;
+  EXPECT_TRUE(winds_once_around({{-big, -big}, {big, -big}, {big, big}, {-big, big}}, c));
+  EXPECT_FALSE(winds_once_around({{-big, -big}, {big, -big}, {big, big}, {big - 1, big - 2}, {-big, big}}, c));
 }
 
 }  // namespace

@@ -424,7 +424,9 @@ double symmetric_difference_area(const ExploredSet& a, const ExploredSet& b) {
 
 // add_all is the same set as the sequence of add() calls, up to where the rounding of new
 // vertices to the lattice falls: three robots' paths around the obstacle, sensed every 5 cm
-// and added in batches of 12 (a discrete step's 4 points each), against one by one. The
+// and added in batches of 12 (a discrete step's 4 points each), against one by one; with
+// the sensing points given (add_all(rings, seen_from)), the wall push of a ring that winds
+// once around its point skips the overlay, and the set must be the same too. The
 // symmetric difference must stay within the rounding bound (lattice unit × the perimeters
 // of the polygons added); a batch clip with even-odd fill (overlapping pieces cancel) or a
 // dropped piece misses it by orders of magnitude.
@@ -432,8 +434,9 @@ TEST(ExploredSet, BatchIsTheSameSetAsOneByOne) {
   const PolygonMap map = room_with_obstacle();
   const std::vector<std::vector<Vec2>> paths = {
       {{1, 1}, {9, 1}, {9, 7}}, {{1, 7}, {3.5, 2}, {8, 2.5}}, {{5, 7.5}, {7, 4}, {5, 0.5}}};
-  ExploredSet one_by_one(map), batched(map);
+  ExploredSet one_by_one(map), batched(map), star_batched(map);
   std::vector<Ring> batch;
+  std::vector<Vec2> seen_from;
   double perimeters = 0.0;
   std::size_t added = 0;
   for (int k = 0; k <= 160; ++k) {
@@ -447,14 +450,19 @@ TEST(ExploredSet, BatchIsTheSameSetAsOneByOne) {
       for (std::size_t j = 0; j < sensed.size(); ++j) perimeters += distance(sensed[j], sensed[(j + 1) % sensed.size()]);
       one_by_one.add(sensed);
       batch.push_back(std::move(sensed));
+      seen_from.push_back(p);
       ++added;
     }
     if (batch.size() == 12 || k == 160) {
       batched.add_all(batch);
+      star_batched.add_all(batch, seen_from);  // the push without overlay where it may
       batch.clear();
+      seen_from.clear();
       ASSERT_TRUE(batched.is_valid()) << batched.validity_diagnostic();
+      ASSERT_TRUE(star_batched.is_valid()) << star_batched.validity_diagnostic();
     }
   }
+  EXPECT_THROW(star_batched.add_all({disk({5, 1}, 0.5)}, {{5, 1}, {5, 2}}), std::invalid_argument);
   EXPECT_EQ(batched.update_count(), added);
   EXPECT_EQ(one_by_one.update_count(), added);
   const double bound = batched.lattice_unit() * perimeters;
@@ -463,6 +471,11 @@ TEST(ExploredSet, BatchIsTheSameSetAsOneByOne) {
   EXPECT_LE(symmetric_difference_area(batched, one_by_one), bound);
   EXPECT_NEAR(batched.frontier_length(), one_by_one.frontier_length(), 1e-6);
   expect_frontier_off_walls(map, batched);
+  EXPECT_EQ(star_batched.update_count(), added);
+  EXPECT_NEAR(star_batched.explored_area(), one_by_one.explored_area(), bound);
+  EXPECT_LE(symmetric_difference_area(star_batched, one_by_one), bound);
+  EXPECT_NEAR(star_batched.frontier_length(), one_by_one.frontier_length(), 1e-6);
+  expect_frontier_off_walls(map, star_batched);
 }
 
 // --- frontier ownership ------------------------------------------------------------------

@@ -93,6 +93,12 @@ class ExploredSet {
   /// places than the sequence's), and much cheaper when the rings overlap the same tiles
   /// (the robots' sensing at one instant, the points along a path).
   void add_all(const std::vector<Ring>& sensed);
+  /// add_all(sensed) for rings star-shaped around the points `seen_from` (one per ring: the
+  /// r-limited visibility polygons of Def. 2.11 and the robots' positions). The wall push of
+  /// a ring (docs/explored-set.md) then skips its overlay when the pushed ring winds once
+  /// around its point without turning back, checked exactly: the same set up to slivers of
+  /// a lattice unit. \throws std::invalid_argument also if the sizes differ.
+  void add_all(const std::vector<Ring>& sensed, const std::vector<Vec2>& seen_from);
 
   /// |S|, m² (numerical: double-precision polygon areas, relative error ~1e-12).
   double explored_area() const;
