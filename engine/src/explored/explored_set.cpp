@@ -333,10 +333,40 @@ void ExploredSet::add_all(const std::vector<Ring>& sensed, const std::vector<Vec
     throw std::invalid_argument("ExploredSet::add_all: one sensing point per ring, or none");
   }
   Impl& m = *impl_;
+  // Every ring is checked (and may throw) before the set changes.
+  for (const Ring& ring : sensed) explored::check_sensed_ring(ring);
+  // A tile whose core is explored completely (no frontier, |S ∩ core| = |Q ∩ core|: its U
+  // contains int(Q) ∩ core) is left as it is. A polygon adds nothing to S there, and what
+  // it would add to U lies outside Q (its wall strips), so neither S nor the frontier, now
+  // or after later updates, depends on it. A ring whose box meets only such tiles (or
+  // blocked ones) is not pushed at all.
+  const auto wanted = [](const Tile& t) {
+    return t.kind != TileKind::kAllBlocked && !(t.frontier.empty() && t.s_area == t.q_core_area);
+  };
+  const auto for_tiles = [&m](Vec2 lo, Vec2 hi, auto&& visit) {
+    const std::size_t ix0 = m.tile_index(lo.x - m.overlap, m.xs);
+    const std::size_t ix1 = m.tile_index(hi.x + m.overlap, m.xs);
+    const std::size_t iy0 = m.tile_index(lo.y - m.overlap, m.ys);
+    const std::size_t iy1 = m.tile_index(hi.y + m.overlap, m.ys);
+    for (std::size_t iy = iy0; iy <= iy1; ++iy) {
+      for (std::size_t ix = ix0; ix <= ix1; ++ix) visit(iy * m.nx + ix);
+    }
+  };
   std::vector<explored::PushedPolygon> pushed;
   pushed.reserve(sensed.size());
-  // Every ring is checked (and may throw) before the set changes.
   for (std::size_t i = 0; i < sensed.size(); ++i) {
+    ++m.updates;
+    // The pushed polygon lies within 8η of the ring's box (a mitre moves a vertex by at most
+    // η·√(2/0.05) ≈ 6.3η, every other push by η; the lattice rounding is η/16 at most).
+    Vec2 lo = sensed[i].front(), hi = lo;
+    for (Vec2 v : sensed[i]) {
+      lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
+      hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+    }
+    const Vec2 margin{8.0 * m.eta, 8.0 * m.eta};
+    bool any = false;
+    for_tiles(lo - margin, hi + margin, [&](std::size_t k) { any = any || wanted(m.tiles[k]); });
+    if (!any) continue;
     pushed.push_back(explored::pushed_polygon(sensed[i], *m.classifier, m.eta, *m.lattice,
                                               seen_from.empty() ? nullptr : &seen_from[i]));
   }
@@ -349,26 +379,18 @@ void ExploredSet::add_all(const std::vector<Ring>& sensed, const std::vector<Vec
   std::vector<char> is_met(m.tiles.size(), 0);
   std::vector<std::size_t> met;
   for (const explored::PushedPolygon& p : pushed) {
-    const std::size_t ix0 = m.tile_index(p.lo.x - m.overlap, m.xs);
-    const std::size_t ix1 = m.tile_index(p.hi.x + m.overlap, m.xs);
-    const std::size_t iy0 = m.tile_index(p.lo.y - m.overlap, m.ys);
-    const std::size_t iy1 = m.tile_index(p.hi.y + m.overlap, m.ys);
-    for (std::size_t iy = iy0; iy <= iy1; ++iy) {
-      for (std::size_t ix = ix0; ix <= ix1; ++ix) {
-        const std::size_t k = iy * m.nx + ix;
-        const Tile& t = m.tiles[k];
-        if (t.kind == TileKind::kAllBlocked) continue;
-        if (!is_met[k]) {
-          is_met[k] = 1;
-          met.push_back(k);
-        }
-        cl::Paths clamped = explored::clamped_outside(
-            explored::translated(p.paths, p.origin.X - t.origin.X, p.origin.Y - t.origin.Y),
-            t.expanded[0], t.expanded[2]);
-        for (cl::Path& path : clamped) pieces[k].push_back(std::move(path));
+    for_tiles(p.lo, p.hi, [&](std::size_t k) {
+      const Tile& t = m.tiles[k];
+      if (!wanted(t)) return;
+      if (!is_met[k]) {
+        is_met[k] = 1;
+        met.push_back(k);
       }
-    }
-    ++m.updates;
+      cl::Paths clamped = explored::clamped_outside(
+          explored::translated(p.paths, p.origin.X - t.origin.X, p.origin.Y - t.origin.Y),
+          t.expanded[0], t.expanded[2]);
+      for (cl::Path& path : clamped) pieces[k].push_back(std::move(path));
+    });
   }
   std::sort(met.begin(), met.end());
   std::vector<std::size_t> touched;

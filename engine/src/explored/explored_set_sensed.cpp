@@ -109,10 +109,10 @@ int WallClassifier::wall_of(Vec2 a, Vec2 b) const {
   return -1;
 }
 
-PushedPolygon pushed_polygon(const Ring& sensed, const WallClassifier& walls, double eta,
-                             const Lattice& lattice, const Vec2* seen_from) {
-  const std::size_t n = sensed.size();
-  if (n < 3) throw std::invalid_argument("ExploredSet::add: sensed ring has fewer than 3 vertices");
+void check_sensed_ring(const Ring& sensed) {
+  if (sensed.size() < 3) {
+    throw std::invalid_argument("ExploredSet::add: sensed ring has fewer than 3 vertices");
+  }
   for (Vec2 v : sensed) {
     if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
       throw std::invalid_argument("ExploredSet::add: sensed ring has a non-finite coordinate");
@@ -122,6 +122,12 @@ PushedPolygon pushed_polygon(const Ring& sensed, const WallClassifier& walls, do
     throw std::invalid_argument(
         "ExploredSet::add: sensed ring must be counter-clockwise with positive area");
   }
+}
+
+PushedPolygon pushed_polygon(const Ring& sensed, const WallClassifier& walls, double eta,
+                             const Lattice& lattice, const Vec2* seen_from) {
+  check_sensed_ring(sensed);
+  const std::size_t n = sensed.size();
 
   std::vector<int> wall(n);
   for (std::size_t i = 0; i < n; ++i) {

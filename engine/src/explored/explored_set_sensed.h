@@ -38,6 +38,10 @@ class WallClassifier {
 /// steps or zero-area spikes of it). Exact (128-bit orientations).
 bool winds_once_around(const cl::Path& path, const cl::IntPoint& c);
 
+/// \throws std::invalid_argument if the ring has < 3 vertices, a non-finite coordinate or
+/// non-positive signed area (the checks of pushed_polygon).
+void check_sensed_ring(const Ring& sensed);
+
 /// A pushed sensed polygon on the lattice, in the frame of `origin` (lattice coordinates
 /// minus origin), with its bounding box in metres.
 struct PushedPolygon {

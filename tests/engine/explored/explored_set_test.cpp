@@ -478,6 +478,43 @@ TEST(ExploredSet, BatchIsTheSameSetAsOneByOne) {
   expect_frontier_off_walls(map, star_batched);
 }
 
+// A tile whose core is explored completely ignores later polygons (their only addition to U
+// would lie outside Q). Two passes of a sweep around the obstacle, added one by one (the
+// tiles complete during the first pass skip the second), against all the rings in one
+// add_all (nothing is complete at its start, so nothing is skipped): the same set and
+// frontier. Skipping a tile that still has unexplored area (e.g. any tile without frontier,
+// also an unexplored one) misses the reference by square metres.
+TEST(ExploredSet, CompletedTilesIgnoreFurtherPolygons) {
+  const PolygonMap map = room_with_obstacle();
+  ExploredSet one_by_one(map), all_at_once(map);
+  std::vector<Ring> rings;
+  double perimeters = 0.0;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (double y : {1.0, 4.0, 7.0}) {
+      for (int k = 0; k <= 36; ++k) {
+        const Vec2 p{0.5 + 0.25 * k, y};
+        if (strictly_inside(map, p) && !(p.x > 3.5 && p.x < 6.5 && p.y > 2.5 && p.y < 5.5)) {
+          Ring sensed = ray_cast_polygon(map, p, 2.0, 256);
+          for (std::size_t j = 0; j < sensed.size(); ++j) {
+            perimeters += distance(sensed[j], sensed[(j + 1) % sensed.size()]);
+          }
+          one_by_one.add(sensed);
+          rings.push_back(std::move(sensed));
+        }
+      }
+    }
+  }
+  all_at_once.add_all(rings);
+  ASSERT_TRUE(one_by_one.is_valid()) << one_by_one.validity_diagnostic();
+  EXPECT_EQ(one_by_one.update_count(), rings.size());
+  EXPECT_GT(all_at_once.explored_fraction(), 0.99);
+  const double bound = one_by_one.lattice_unit() * perimeters;
+  EXPECT_NEAR(one_by_one.explored_area(), all_at_once.explored_area(), bound);
+  EXPECT_LE(symmetric_difference_area(one_by_one, all_at_once), bound);
+  EXPECT_NEAR(one_by_one.frontier_length(), all_at_once.frontier_length(), 1e-6);
+  expect_frontier_off_walls(map, one_by_one);
+}
+
 // --- frontier ownership ------------------------------------------------------------------
 
 TEST(SplitFrontier, HalvesOfACentredDisk) {
