@@ -30,7 +30,8 @@ using CT = CGAL::Constrained_triangulation_2<
 using Face = CT::Face_handle;
 using Vertex = CT::Vertex_handle;
 
-constexpr char kUnknown = 0, kFree = 1, kBlocked = 2;
+// Triangle labels (face info); kVisiting: in the component being labelled, side not yet known.
+constexpr char kUnknown = 0, kFree = 1, kBlocked = 2, kVisiting = 3;
 
 Vec2 vec(const Point& p) { return {p.x(), p.y()}; }
 
@@ -92,7 +93,7 @@ TriangularExpansion::TriangularExpansion(const std::vector<BoundarySegment>& seg
   for (auto start = ct.all_faces_begin(); start != ct.all_faces_end(); ++start) {
     if (start->info() != kUnknown) continue;
     std::vector<Face> component{start}, stack{start};
-    start->info() = 3;  // visited, undecided
+    start->info() = kVisiting;
     char side = kUnknown;
     while (!stack.empty()) {
       const Face f = stack.back();
@@ -101,7 +102,7 @@ TriangularExpansion::TriangularExpansion(const std::vector<BoundarySegment>& seg
         if (!f->is_constrained(i)) {
           const Face g = f->neighbor(i);
           if (g->info() == kUnknown) {
-            g->info() = 3;
+            g->info() = kVisiting;
             component.push_back(g);
             stack.push_back(g);
           }
