@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dcv/engine/geodesic/geodesic.h"
+#include "dcv/maps/point_location.h"
 #include "geodesic/point_visibility.h"
 
 namespace dcv {
@@ -14,6 +15,7 @@ struct GeodesicMap::Impl {
   explicit Impl(const PolygonMap& map);
 
   SegmentVisibility vis;
+  BandedRings rings;  ///< Q's rings, for the exact side of a query point
   std::vector<int> node_occurrence;  ///< reflex node → vertex occurrence
   std::vector<Vec2> nodes;           ///< reflex node positions
   int n = 0;

@@ -17,6 +17,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 GeodesicMap::Impl::Impl(const PolygonMap& map) : vis(map) {
+  std::vector<Ring> all{map.boundary};
+  all.insert(all.end(), map.obstacles.begin(), map.obstacles.end());
+  rings = BandedRings(all);
   const auto& occ = vis.vertices();
   for (int k = 0; k < static_cast<int>(occ.size()); ++k) {
     if (occ[k].reflex) {

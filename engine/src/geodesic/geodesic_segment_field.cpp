@@ -313,6 +313,10 @@ SegmentDistance SegmentDistanceField::from_nearest(Vec2 q, const Straight& neare
   if (m.vis.visible(q, nearest.point)) {
     return {nearest.length, nearest.point, nearest.point, nearest.segment};
   }
+  // A point outside Q has no finite geodesic distance; the search below would find that
+  // only after testing every reflex vertex (a frontier sample rounded a few ulps outside a
+  // wall, in the share split's owner queries). Decided exactly.
+  if (m.rings.locate(q) == Side::kOutside) return {kInf, {}, {}, -1};
   ensure_via();
   return nearest_accepted(q, true, [&](Vec2 point, int node) {
     if (node >= 0) return m.tangent(node, q) && m.vis.visible(q, point);

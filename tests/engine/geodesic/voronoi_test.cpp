@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <set>
@@ -209,6 +210,32 @@ TEST(GeodesicVoronoi, DistanceIsThePointFieldsDoubleAlsoFromTwoThreads) {
     }
   }
   EXPECT_GT(hidden, 300) << "too few hidden targets to exercise the lazily built fields";
+}
+
+// Owner queries of the share split ask for frontier samples that may lie a few ulps outside
+// a wall. Outside Q there is no finite geodesic distance, and it is answered at once (an
+// exact point-in-Q test) instead of after testing every reflex vertex. Points on ∂Q keep
+// their finite distance.
+TEST(GeodesicVoronoi, PointsOutsideQHaveNoFiniteDistanceAndWallPointsDo) {
+  const PolygonMap map = four_rooms();
+  const GeodesicMap geo(map);
+  const std::vector<Vec2> robots = {{3, 2.5}, {11.5, 3.0}};
+  const GeodesicVoronoi vor(geo, robots);
+  // The central cross (x ∈ [7.4, 7.6] for y ∈ [4, 6]): its centre, a point one ulp inside its
+  // west face; the boundary's stub x ∈ [7.4, 7.6], y ∈ [0, 1]; beyond the boundary.
+  for (const Vec2 q : {Vec2{7.5, 5.0}, Vec2{std::nextafter(7.4, 8.0), 4.5}, Vec2{7.5, 0.5},
+                       Vec2{-1.0, 5.0}, Vec2{3.0, std::nextafter(0.0, -1.0)}}) {
+    EXPECT_EQ(vor.distance(0, q), std::numeric_limits<double>::infinity()) << q.x << ", " << q.y;
+    EXPECT_EQ(vor.owner(q), -1) << q.x << ", " << q.y;
+    const SegmentDistanceField field(geo, {{robots[0], robots[0]}});
+    EXPECT_EQ(field.distance(q), std::numeric_limits<double>::infinity()) << q.x << ", " << q.y;
+  }
+  // The cross's east face x = 7.6 is on ∂Q and hidden from robot 0: reached around it.
+  const Vec2 face{7.6, 4.5};
+  const double d = vor.distance(0, face);
+  EXPECT_TRUE(std::isfinite(d));
+  EXPECT_GT(d, distance(robots[0], face) + 1e-3);
+  EXPECT_NEAR(d, geo.distance(robots[0], face), 1e-9);
 }
 
 TEST(GeodesicVoronoi, CellsEqualBruteForceLabellingUpToTolerance) {
