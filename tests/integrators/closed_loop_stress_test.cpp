@@ -1,6 +1,7 @@
 // Seeded stress of the whole closed loop: many short random runs (every strategy, discrete and
 // continuous time, ε = 0 and ε > 0) on the library maps and on generated obstacle fields, with
-// the invariants checked after every mapping update through the run's observer:
+// the invariants checked after every mapping update through the run's observer (which sees
+// each update after its batch: the robots' polygons of one instant, or of one discrete step):
 //   S ⊆ Q        |S| ≤ |Q| and every frontier segment's midpoint strictly inside Q (exact);
 //   |S| grows    the explored area never decreases from one update to the next;
 //   sensing      the position sensed from is in Q (on the robot's path) and is explored;
