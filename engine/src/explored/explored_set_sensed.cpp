@@ -126,7 +126,6 @@ void check_sensed_ring(const Ring& sensed) {
 
 PushedPolygon pushed_polygon(const Ring& sensed, const WallClassifier& walls, double eta,
                              const Lattice& lattice, const Vec2* seen_from) {
-  check_sensed_ring(sensed);
   const std::size_t n = sensed.size();
 
   std::vector<int> wall(n);

@@ -39,7 +39,7 @@ class WallClassifier {
 bool winds_once_around(const cl::Path& path, const cl::IntPoint& c);
 
 /// \throws std::invalid_argument if the ring has < 3 vertices, a non-finite coordinate or
-/// non-positive signed area (the checks of pushed_polygon).
+/// non-positive signed area (the precondition of pushed_polygon).
 void check_sensed_ring(const Ring& sensed);
 
 /// A pushed sensed polygon on the lattice, in the frame of `origin` (lattice coordinates
@@ -60,8 +60,8 @@ struct PushedPolygon {
 /// r-limited visibility polygon), a pushed ring that winds exactly once around it without
 /// turning back (checked exactly on the lattice) is that union by itself and is returned
 /// without the overlay.
-/// \throws std::invalid_argument if the ring has < 3 vertices, a non-finite coordinate or
-/// non-positive signed area.
+/// \pre check_sensed_ring(sensed) passed (ExploredSet::add_all checks every ring of a batch
+/// before the set changes).
 PushedPolygon pushed_polygon(const Ring& sensed, const WallClassifier& walls, double eta,
                              const Lattice& lattice, const Vec2* seen_from = nullptr);
 

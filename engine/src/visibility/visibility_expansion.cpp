@@ -40,15 +40,6 @@ int turn(const Point& q, const Point& a, const Point& b) {
   return static_cast<int>(CGAL::orientation(q, a, b));
 }
 
-/// Squared distance from q to the segment [a, b] (double; used only to prune by range).
-double squared_distance_to_segment(Vec2 q, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a;
-  const double dd = dot(d, d);
-  const double t = dd > 0.0 ? std::clamp(dot(q - a, d) / dd, 0.0, 1.0) : 0.0;
-  const Vec2 p = a + t * d - q;
-  return dot(p, p);
-}
-
 /// Where the ray from q through the map vertex d meets the segment [a, b] that it crosses
 /// (the caller's cone guarantees it). Exact when the ray passes through a or b (decided
 /// exactly); else the point is constructed in double from the nearer end.
@@ -139,7 +130,7 @@ LimitedVisibility TriangularExpansion::star_polygon(Vec2 qv, double range) const
   const Point q(qv.x, qv.y);
   // Prune only edges clearly beyond the range: the polygon's parts there are cut off by the
   // disk, whatever the rounding of this test.
-  const double prune2 = range * range * (1.0 + 1e-6);
+  const double prune = range * (1.0 + 5e-7);
 
   // Edge i of triangle f seen from q (on f's side of it) through the open cone from the ray
   // q→right counter-clockwise to the ray q→left (both through map vertices, < π wide). The
@@ -191,7 +182,7 @@ LimitedVisibility TriangularExpansion::star_polygon(Vec2 qv, double range) const
     const Point& r = turn(q, t.right, a) > 0 ? a : t.right;
     const Point& l = turn(q, b, t.left) > 0 ? b : t.left;
     if (turn(q, r, l) <= 0) continue;  // empty, or zero-width: regularised away
-    if (t.f->is_constrained(t.i) || squared_distance_to_segment(qv, vec(a), vec(b)) > prune2) {
+    if (t.f->is_constrained(t.i) || point_segment_distance(qv, vec(a), vec(b)) > prune) {
       pieces.push_back({ray_hit(q, r, a, b), ray_hit(q, l, a, b)});
       continue;
     }

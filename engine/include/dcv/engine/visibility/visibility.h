@@ -57,9 +57,10 @@ struct LimitedVisibility {
 /// triangular-expansion visibility and an exact point locator, built once per map.
 ///
 /// Thread safety: CGAL's visibility object mutates internal buffers on every query
-/// although its query is `const`. This class serialises queries with an internal
-/// mutex, so sharing one index between threads is safe (queries then run one at a
-/// time); for parallel throughput build one index per thread.
+/// although its query is `const`. This class serialises those queries (visibility_polygon,
+/// visibility_side, and limited_visibility on a map that keeps the exact path) with an
+/// internal mutex, so sharing one index between threads is safe; limited_visibility by the
+/// range-limited expansion only reads and runs in parallel.
 class VisibilityIndex {
  public:
   /// \pre `map` satisfies the PolygonMap invariants (normalised, weakly simple rings).
